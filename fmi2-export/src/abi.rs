@@ -1,0 +1,772 @@
+//! The C side of the FMI 2.0 interface: pointer checks, the logger, panic containment.
+//!
+//! Every function here is generic over the model and is called from the `#[no_mangle]` shims
+//! that [`crate::export_fmu!`] expands in the FMU crate. A function turns its pointers into
+//! slices, calls the safe [`Instance`] method, logs a failure and returns the status. A panic
+//! is caught, logged and answered with `fmi2Fatal`; it never unwinds into the importer.
+
+use std::ffi::{CStr, CString, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+pub use fmi_sys::fmi2 as sys;
+use sys::{
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment,
+    fmi2FMUstate, fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2Type,
+    fmi2ValueReference,
+};
+
+use crate::instance::{Failure, Instance, LOG_CATEGORIES, Result, Snapshot};
+use crate::{Model, describe, resource, serialize};
+
+pub const OK: fmi2Status = sys::fmi2Status_fmi2OK;
+pub const DISCARD: fmi2Status = sys::fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = sys::fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = sys::fmi2Status_fmi2Fatal;
+
+const CAT_EVENTS: usize = 0;
+const CAT_ERROR: usize = 2;
+const CAT_FATAL: usize = 3;
+
+type LoggerFn = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+
+/// The importer's logger, bound to one instance.
+struct Logger {
+    callback: LoggerFn,
+    env: fmi2ComponentEnvironment,
+    name: CString,
+}
+
+impl Logger {
+    fn log(&self, status: fmi2Status, category: usize, message: &str) {
+        let category = CString::new(LOG_CATEGORIES[category].0).expect("no NUL in names");
+        let message = CString::new(message.replace('\0', " ")).expect("NULs replaced");
+        // SAFETY: the callback came from the importer's fmi2CallbackFunctions and FMI requires it
+        // to stay callable for the instance's lifetime; every string passed is NUL-terminated
+        // and outlives the call, and "%s" consumes exactly the one variadic argument given.
+        unsafe {
+            (self.callback)(
+                self.env,
+                self.name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// What `fmi2Component` points to.
+pub struct Component<M: Model> {
+    magic: u64,
+    logger: Logger,
+    instance: Instance<M>,
+    /// Keeps the strings of the last `fmi2GetString` alive, as FMI 2.0.4 §2.1.7 requires.
+    strings: Vec<CString>,
+}
+
+/// Tags a component with its model so that a foreign pointer is refused, not used.
+const fn magic<M: Model>() -> u64 {
+    let bytes = M::MODEL_IDENTIFIER.as_bytes();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        h ^= bytes[i] as u64;
+        h = h.wrapping_mul(0x0100_0000_01b3);
+        i += 1;
+    }
+    h
+}
+
+impl<M: Model> Component<M> {
+    fn log(&self, status: fmi2Status, category: usize, message: &str) {
+        if self.instance.logs(category) {
+            self.logger.log(status, category, message);
+        }
+    }
+
+    fn fail(&self, failure: &Failure) -> fmi2Status {
+        if failure.fatal {
+            self.log(FATAL, CAT_FATAL, &failure.message);
+            FATAL
+        } else {
+            self.log(ERROR, CAT_ERROR, &failure.message);
+            ERROR
+        }
+    }
+
+    pub fn instance(&self) -> &Instance<M> {
+        &self.instance
+    }
+}
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".to_owned())
+}
+
+/// Runs `f` on the component behind `c`, logging failures and containing panics.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`instantiate`] for the same `M` and not yet freed.
+unsafe fn with<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    f: impl FnOnce(&mut Component<M>) -> Result<()>,
+) -> fmi2Status {
+    if c.is_null() {
+        return ERROR;
+    }
+    // SAFETY: by this function's contract `c` is a live `Box<Component<M>>` from `instantiate`;
+    // the magic check catches a component of another model passed by mistake.
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
+    if comp.magic != magic::<M>() {
+        return ERROR;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
+        Ok(Ok(())) => OK,
+        Ok(Err(failure)) => comp.fail(&failure),
+        Err(payload) => {
+            comp.instance.set_fatal();
+            let msg = format!("{function}: internal error: {}", panic_message(&*payload));
+            comp.logger.log(FATAL, CAT_FATAL, &msg);
+            FATAL
+        }
+    }
+}
+
+/// A C array as a slice; NULL is allowed only for an empty array.
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` valid, initialized elements that outlive `'a`.
+unsafe fn slice<'a, T>(p: *const T, n: usize, function: &str, what: &str) -> Result<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if p.is_null() {
+        Err(Failure::error(format!("{function}: {what} is NULL but n = {n}")))
+    } else {
+        // SAFETY: non-NULL and, by this function's contract, valid for `n` elements.
+        Ok(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// # Safety
+/// As [`slice`], for writing.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, function: &str, what: &str) -> Result<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if p.is_null() {
+        Err(Failure::error(format!("{function}: {what} is NULL but n = {n}")))
+    } else {
+        // SAFETY: non-NULL and, by this function's contract, valid for writing `n` elements.
+        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// # Safety
+/// A non-NULL `p` must be a NUL-terminated string.
+unsafe fn string<'a>(p: fmi2String, function: &str, what: &str) -> Result<&'a str> {
+    if p.is_null() {
+        return Err(Failure::error(format!("{function}: {what} is NULL")));
+    }
+    // SAFETY: non-NULL and NUL-terminated by this function's contract.
+    unsafe { CStr::from_ptr(p) }
+        .to_str()
+        .map_err(|_| Failure::error(format!("{function}: {what} is not valid UTF-8")))
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`.
+///
+/// # Safety
+/// The pointers must be NULL or valid as FMI 2.0 defines them.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-NULL, and FMI requires it to point to a valid fmi2CallbackFunctions.
+    let functions = unsafe { &*functions };
+    let Some(callback) = functions.logger else {
+        return std::ptr::null_mut();
+    };
+    let name = if instance_name.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and NUL-terminated as FMI requires.
+        unsafe { CStr::from_ptr(instance_name) }
+            .to_str()
+            .ok()
+            .filter(|s| !s.is_empty())
+    };
+    let logger = Logger {
+        callback,
+        env: functions.componentEnvironment,
+        name: CString::new(name.unwrap_or("")).expect("from a C string"),
+    };
+    let refuse = |msg: String| {
+        logger.log(ERROR, CAT_ERROR, &format!("fmi2Instantiate: {msg}"));
+        std::ptr::null_mut()
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let Some(name) = name else {
+            return Err("instanceName is NULL or empty".to_owned());
+        };
+        if fmu_type != sys::fmi2Type_fmi2CoSimulation {
+            return Err(format!(
+                "{} supports fmi2CoSimulation only, not fmuType {fmu_type}",
+                M::MODEL_IDENTIFIER
+            ));
+        }
+        let expected = describe::guid::<M>();
+        // SAFETY: NULL or NUL-terminated as FMI requires.
+        let given = unsafe { string(fmu_guid, "fmi2Instantiate", "fmuGUID") }
+            .map_err(|f| f.message)?;
+        if given != expected {
+            return Err(format!(
+                "fmuGUID \"{given}\" does not match this binary's \"{expected}\" \
+                 (modelDescription.xml and binary are from different builds)"
+            ));
+        }
+        let resources = if resource_location.is_null() {
+            None
+        } else {
+            // SAFETY: non-NULL and NUL-terminated as FMI requires.
+            let uri = unsafe { string(resource_location, "fmi2Instantiate", "location") }
+                .map_err(|f| f.message)?;
+            Some(resource::resource_path(uri)?)
+        };
+        let comp = Box::new(Component::<M> {
+            magic: magic::<M>(),
+            logger: Logger {
+                callback,
+                env: functions.componentEnvironment,
+                name: CString::new(name).expect("from a C string"),
+            },
+            instance: Instance::new(name.to_owned(), resources.clone(), logging_on != 0),
+            strings: Vec::new(),
+        });
+        comp.log(
+            OK,
+            CAT_EVENTS,
+            &format!(
+                "fmi2Instantiate: {} instance \"{name}\", resources {}",
+                M::MODEL_IDENTIFIER,
+                resources.map_or("none".to_owned(), |p| p.display().to_string())
+            ),
+        );
+        Ok(comp)
+    }));
+    match result {
+        Ok(Ok(comp)) => Box::into_raw(comp) as fmi2Component,
+        Ok(Err(msg)) => refuse(msg),
+        Err(payload) => refuse(format!("internal error: {}", panic_message(&*payload))),
+    }
+}
+
+/// `fmi2FreeInstance`.
+///
+/// # Safety
+/// `c` must be NULL or a live component of `M`; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: `c` came from `Box::into_raw` in `instantiate` and is freed once, by contract.
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
+    if comp.magic != magic::<M>() {
+        return;
+    }
+    comp.magic = 0;
+    // SAFETY: as above; the magic was cleared so a second free is refused rather than repeated
+    // while the memory has not been reused.
+    let boxed = unsafe { Box::from_raw(c as *mut Component<M>) };
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+}
+
+/// # Safety
+/// `c` as in [`with`]; `categories` NULL or `n` C strings.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetDebugLogging";
+    // SAFETY: `c` and the array satisfy the contract of `with` and `slice` by ours.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let ptrs = slice(categories, n, F, "categories")?;
+            let mut names = Vec::with_capacity(n);
+            for &p in ptrs {
+                names.push(string(p, F, "a category")?);
+            }
+            comp.instance.set_debug_logging(logging_on != 0, &names)
+        })
+    }
+}
+
+macro_rules! simple {
+    ($(#[$doc:meta])* $fn:ident, $name:literal, $method:ident) => {
+        $(#[$doc])*
+        /// # Safety
+        /// `c` must be NULL or a live component of `M`.
+        pub unsafe fn $fn<M: Model>(c: fmi2Component) -> fmi2Status {
+            // SAFETY: forwarded contract.
+            unsafe {
+                with::<M>(c, $name, |comp| {
+                    comp.instance.$method()?;
+                    comp.log(OK, CAT_EVENTS, concat!($name, " done"));
+                    Ok(())
+                })
+            }
+        }
+    };
+}
+
+simple!(enter_initialization_mode, "fmi2EnterInitializationMode", enter_initialization_mode);
+simple!(exit_initialization_mode, "fmi2ExitInitializationMode", exit_initialization_mode);
+simple!(terminate, "fmi2Terminate", terminate);
+simple!(reset, "fmi2Reset", reset);
+
+/// # Safety
+/// `c` must be NULL or a live component of `M`.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, "fmi2SetupExperiment", |comp| {
+            let stop = (stop_time_defined != 0).then_some(stop_time);
+            comp.instance.setup_experiment(start_time, stop)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with`]; `vr` and `value` NULL or valid for `n` elements.
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetReal";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(value, n, F, "value")?;
+            comp.instance.get_real(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(value, n, F, "value")?;
+            comp.instance.get_integer(vrs, out)
+        })
+    }
+}
+
+/// # Safety
+/// As [`get_real`].
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBoolean";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(value, n, F, "value")?;
+            let mut b = vec![false; n];
+            comp.instance.get_boolean(vrs, &mut b)?;
+            for (o, b) in out.iter_mut().zip(b) {
+                *o = fmi2Boolean::from(b);
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// As [`get_real`]; the returned strings live until the next call on this instance.
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let vrs = slice(vr, n, F, "vr")?;
+            let out = slice_mut(value, n, F, "value")?;
+            let strings: Vec<CString> = comp
+                .instance
+                .get_string(vrs)?
+                .into_iter()
+                .map(|s| CString::new(s.replace('\0', " ")).expect("NULs replaced"))
+                .collect();
+            comp.strings = strings;
+            for (o, s) in out.iter_mut().zip(&comp.strings) {
+                *o = s.as_ptr();
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with`]; `vr` and `value` NULL or valid for `n` elements.
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance
+                .set_real(slice(vr, n, F, "vr")?, slice(value, n, F, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// As [`set_real`].
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance
+                .set_integer(slice(vr, n, F, "vr")?, slice(value, n, F, "value")?)
+        })
+    }
+}
+
+/// # Safety
+/// As [`set_real`].
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let values: Vec<bool> = slice(value, n, F, "value")?.iter().map(|&b| b != 0).collect();
+            comp.instance.set_boolean(slice(vr, n, F, "vr")?, &values)
+        })
+    }
+}
+
+/// # Safety
+/// As [`set_real`]; each string NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let mut values = Vec::with_capacity(n);
+            for &p in slice(value, n, F, "value")? {
+                values.push(string(p, F, "a value")?);
+            }
+            comp.instance.set_string(slice(vr, n, F, "vr")?, &values)
+        })
+    }
+}
+
+/// # Safety
+/// `c` must be NULL or a live component of `M`.
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, "fmi2DoStep", |comp| {
+            comp.instance
+                .do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`with`]; `state` NULL or a valid pointer to an `fmi2FMUstate` that is NULL or one
+/// this FMU returned.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let out = slice_mut(state, 1, F, "FMUstate")?;
+            let snapshot = comp.instance.snapshot()?;
+            if out[0].is_null() {
+                out[0] = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            } else {
+                // FMI 2.0.4 §2.1.8: a non-NULL state is overwritten in place.
+                *(out[0] as *mut Snapshot<M>) = snapshot;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `state` NULL or a state this FMU returned for `M` and not yet freed.
+unsafe fn snapshot_ref<'a, M: Model>(state: fmi2FMUstate, f: &str) -> Result<&'a Snapshot<M>> {
+    if state.is_null() {
+        Err(Failure::error(format!("{f}: FMUstate is NULL")))
+    } else {
+        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module.
+        Ok(unsafe { &*(state as *const Snapshot<M>) })
+    }
+}
+
+/// # Safety
+/// As [`get_fmu_state`]; `state` one this FMU returned.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            let snapshot = snapshot_ref::<M>(state, F)?;
+            comp.instance.restore(snapshot)
+        })
+    }
+}
+
+/// # Safety
+/// As [`get_fmu_state`]; `*state` is NULL afterwards.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance.check(F, crate::state::fmu_state())?;
+            if state.is_null() || (*state).is_null() {
+                return Ok(());
+            }
+            drop(Box::from_raw(*state as *mut Snapshot<M>));
+            *state = std::ptr::null_mut();
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// As [`set_fmu_state`]; `size` valid for writing.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance.check(F, crate::state::fmu_state())?;
+            let out = slice_mut(size, 1, F, "size")?;
+            out[0] = serialize::serialize(snapshot_ref::<M>(state, F)?)
+                .map_err(Failure::error)?
+                .len();
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// As [`set_fmu_state`]; `buffer` valid for writing `size` bytes.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    buffer: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance.check(F, crate::state::fmu_state())?;
+            let bytes =
+                serialize::serialize(snapshot_ref::<M>(state, F)?).map_err(Failure::error)?;
+            if size < bytes.len() {
+                return Err(Failure::error(format!(
+                    "{F}: buffer of {size} bytes is smaller than the state ({} bytes)",
+                    bytes.len()
+                )));
+            }
+            let out = slice_mut(buffer as *mut u8, bytes.len(), F, "serializedState")?;
+            out.copy_from_slice(&bytes);
+            Ok(())
+        })
+    }
+}
+
+/// # Safety
+/// `buffer` valid for `size` bytes; `state` as in [`get_fmu_state`].
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    buffer: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, F, |comp| {
+            comp.instance.check(F, crate::state::fmu_state())?;
+            let bytes = slice(buffer as *const u8, size, F, "serializedState")?;
+            let out = slice_mut(state, 1, F, "FMUstate")?;
+            let snapshot = serialize::deserialize::<M>(bytes)
+                .map_err(|e| Failure::error(format!("{F}: {e}")))?;
+            if out[0].is_null() {
+                out[0] = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            } else {
+                *(out[0] as *mut Snapshot<M>) = snapshot;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// Functions this FMU does not provide: Model Exchange, directional derivatives, input
+/// interpolation, asynchronous steps. They log why and return `fmi2Error`.
+///
+/// # Safety
+/// `c` must be NULL or a live component of `M`.
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        with::<M>(c, function, |_| {
+            Err(Failure::error(format!(
+                "{function}: not supported by {} ({why})",
+                M::MODEL_IDENTIFIER
+            )))
+        })
+    }
+}
+
+/// `fmi2GetXXXStatus`: our steps are synchronous, so only the last successful time and the
+/// terminated flag are defined; other kinds are "not available" (`fmi2Discard`).
+///
+/// # Safety
+/// `c` as in [`with`]; `value` valid for writing.
+pub unsafe fn get_status<M: Model, T>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    function: &str,
+    answer: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    let mut available = true;
+    // SAFETY: forwarded contract.
+    let status = unsafe {
+        with::<M>(c, function, |comp| {
+            comp.instance.check(function, crate::state::get_status())?;
+            let out = slice_mut(value, 1, function, "value")?;
+            match answer(&comp.instance, kind) {
+                Some(v) => out[0] = v,
+                None => available = false,
+            }
+            Ok(())
+        })
+    };
+    if status == OK && !available {
+        DISCARD
+    } else {
+        status
+    }
+}
+
+pub fn last_successful_time<M: Model>(i: &Instance<M>, kind: fmi2StatusKind) -> Option<f64> {
+    (kind == sys::fmi2StatusKind_fmi2LastSuccessfulTime).then(|| i.time())
+}
+
+pub fn terminated<M: Model>(_: &Instance<M>, kind: fmi2StatusKind) -> Option<fmi2Boolean> {
+    (kind == sys::fmi2StatusKind_fmi2Terminated).then_some(0)
+}
+
+/// Writes the model description XML into `buffer` (NUL-terminated) when it fits and returns its
+/// length without the NUL; 0 when it cannot be generated. Lets `schuler export` package the
+/// XML that this very binary was built from.
+///
+/// # Safety
+/// `buffer` NULL or valid for writing `capacity` bytes.
+pub unsafe fn model_description_xml<M: Model>(buffer: *mut c_char, capacity: usize) -> usize {
+    let Ok(Ok(xml)) = catch_unwind(describe::model_description_xml::<M>) else {
+        return 0;
+    };
+    if !buffer.is_null() && capacity > xml.len() {
+        // SAFETY: `buffer` holds at least `capacity > xml.len()` bytes by contract.
+        unsafe {
+            std::ptr::copy_nonoverlapping(xml.as_ptr(), buffer as *mut u8, xml.len());
+            *buffer.add(xml.len()) = 0;
+        }
+    }
+    xml.len()
+}

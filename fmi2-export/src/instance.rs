@@ -1,0 +1,427 @@
+//! One FMU instance: the state machine, argument checks and the model, in safe Rust.
+//! The C entry points in [`crate::abi`] only turn pointers into slices and call these methods.
+
+use std::path::PathBuf;
+
+use model_description::Causality;
+use serde::{Deserialize, Serialize};
+
+use crate::state::{self, Mask, State};
+use crate::values::Values;
+use crate::var::{Kind, Var};
+use crate::{Context, Model};
+
+/// Why a call failed; the message goes to the logger, the status back to the caller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub fatal: bool,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn error(message: impl Into<String>) -> Failure {
+        Failure {
+            fatal: false,
+            message: message.into(),
+        }
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Failure>;
+
+/// The log categories every FMU declares; messages of status OK go to `logEvents`.
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
+    ("logEvents", "Informational messages: initialization, steps, state changes"),
+    ("logStatusWarning", "Messages of status fmi2Warning"),
+    ("logStatusError", "Messages of status fmi2Error"),
+    ("logStatusFatal", "Messages of status fmi2Fatal"),
+];
+
+/// Everything that `fmi2GetFMUstate` captures and `fmi2Reset` restores.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot<M> {
+    pub(crate) state: State,
+    pub(crate) time: f64,
+    pub(crate) start_time: f64,
+    pub(crate) stop_time: Option<f64>,
+    pub(crate) values: Values,
+    /// Built at the end of initialization (or earlier, when an output is read in it).
+    pub(crate) model: Option<M>,
+    /// A parameter changed since `model` was built.
+    pub(crate) dirty: bool,
+}
+
+impl<M: Model> Snapshot<M> {
+    pub fn instantiated() -> Snapshot<M> {
+        Snapshot {
+            state: State::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            values: Values::from_table(M::VARIABLES),
+            model: None,
+            dirty: true,
+        }
+    }
+}
+
+pub struct Instance<M: Model> {
+    pub(crate) name: String,
+    pub(crate) resources: Option<PathBuf>,
+    pub(crate) logging_on: bool,
+    pub(crate) categories: [bool; LOG_CATEGORIES.len()],
+    pub(crate) logging_on_at_instantiate: bool,
+    pub(crate) core: Snapshot<M>,
+}
+
+/// `fmi2DoStep` accepts a communication point this close to the instance's own time, so that a
+/// master accumulating `t += h` in floating point is not refused.
+fn time_tolerance(t: f64, h: f64) -> f64 {
+    1e-9 * (1.0 + t.abs()) + 1e-9 * h
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(name: String, resources: Option<PathBuf>, logging_on: bool) -> Instance<M> {
+        Instance {
+            name,
+            resources,
+            logging_on,
+            categories: [true; LOG_CATEGORIES.len()],
+            logging_on_at_instantiate: logging_on,
+            core: Snapshot::instantiated(),
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.core.state
+    }
+
+    pub fn time(&self) -> f64 {
+        self.core.time
+    }
+
+    pub fn values(&self) -> &Values {
+        &self.core.values
+    }
+
+    pub(crate) fn set_fatal(&mut self) {
+        self.core.state = State::Fatal;
+    }
+
+    /// Whether a message of this category reaches the logger.
+    pub fn logs(&self, category: usize) -> bool {
+        category != 0 || (self.logging_on && self.categories[0])
+    }
+
+    pub fn check(&self, function: &str, allowed: impl Into<Mask>) -> Result<()> {
+        if allowed.into().allows(self.core.state) {
+            Ok(())
+        } else {
+            Err(Failure {
+                fatal: self.core.state == State::Fatal,
+                message: format!(
+                    "{function} is not allowed in state {:?}",
+                    self.core.state
+                ),
+            })
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<()> {
+        self.check("fmi2SetDebugLogging", state::set_debug_logging())?;
+        let mut indices = Vec::with_capacity(categories.len());
+        for c in categories {
+            let i = LOG_CATEGORIES
+                .iter()
+                .position(|(name, _)| name == c)
+                .ok_or_else(|| {
+                    let names: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    Failure::error(format!(
+                        "fmi2SetDebugLogging: unknown log category \"{c}\" (valid: {})",
+                        names.join(", ")
+                    ))
+                })?;
+            indices.push(i);
+        }
+        self.logging_on = on;
+        if indices.is_empty() {
+            self.categories = [on; LOG_CATEGORIES.len()];
+        } else {
+            for i in indices {
+                self.categories[i] = on;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        self.check("fmi2SetupExperiment", state::setup_experiment())?;
+        if !start.is_finite() {
+            return Err(Failure::error(format!(
+                "fmi2SetupExperiment: startTime must be finite, got {start}"
+            )));
+        }
+        if let Some(stop) = stop
+            && !(stop >= start)
+        {
+            return Err(Failure::error(format!(
+                "fmi2SetupExperiment: stopTime ({stop}) must be >= startTime ({start})"
+            )));
+        }
+        self.core.start_time = start;
+        self.core.stop_time = stop;
+        self.core.time = start;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.check("fmi2EnterInitializationMode", state::enter_initialization_mode())?;
+        self.core.state = State::InitializationMode;
+        Ok(())
+    }
+
+    fn context(&self) -> Context<'_> {
+        Context {
+            instance_name: &self.name,
+            resources: self.resources.as_deref(),
+            start_time: self.core.start_time,
+            stop_time: self.core.stop_time,
+        }
+    }
+
+    /// Builds the model from the parameters if they changed; keeps the old one if that fails.
+    fn ensure_model(&mut self) -> Result<()> {
+        if self.core.model.is_some() && !self.core.dirty {
+            return Ok(());
+        }
+        let mut values = self.core.values.clone();
+        let model = M::initialize(&self.context(), &mut values).map_err(Failure::error)?;
+        self.core.values = values;
+        self.core.model = Some(model);
+        self.core.dirty = false;
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Result<()> {
+        self.check("fmi2ExitInitializationMode", state::exit_initialization_mode())?;
+        self.ensure_model()?;
+        self.core.state = State::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Result<()> {
+        self.check("fmi2Terminate", state::terminate())?;
+        self.core.state = State::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Result<()> {
+        self.check("fmi2Reset", state::reset())?;
+        self.core = Snapshot::instantiated();
+        self.logging_on = self.logging_on_at_instantiate;
+        self.categories = [true; LOG_CATEGORIES.len()];
+        Ok(())
+    }
+
+    fn var(&self, function: &str, vr: u32, type_name: &str) -> Result<&'static Var> {
+        let table = M::VARIABLES;
+        let var = table.get(vr as usize).ok_or_else(|| {
+            Failure::error(format!(
+                "{function}: unknown value reference {vr} (valid: 0..{})",
+                table.len()
+            ))
+        })?;
+        if var.kind.type_name() != type_name {
+            return Err(Failure::error(format!(
+                "{function}: variable \"{}\" (vr {vr}) is of type {}, not {type_name}",
+                var.name,
+                var.kind.type_name()
+            )));
+        }
+        Ok(var)
+    }
+
+    /// Outputs read during initialization are computed from the parameters set so far.
+    fn prepare_get(&mut self, function: &str, vrs: &[u32], type_name: &str) -> Result<()> {
+        self.check(function, state::get_values())?;
+        let mut needs_model = false;
+        for &vr in vrs {
+            let var = self.var(function, vr, type_name)?;
+            needs_model |= matches!(
+                var.causality,
+                Causality::Output | Causality::CalculatedParameter | Causality::Local
+            );
+        }
+        if needs_model && self.core.state == State::InitializationMode {
+            self.ensure_model()?;
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.prepare_get("fmi2GetReal", vrs, "Real")?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.core.values.real(vr);
+        }
+        Ok(())
+    }
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.prepare_get("fmi2GetInteger", vrs, "Integer")?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.core.values.integer(vr);
+        }
+        Ok(())
+    }
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
+        self.prepare_get("fmi2GetBoolean", vrs, "Boolean")?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.core.values.boolean(vr);
+        }
+        Ok(())
+    }
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<&str>> {
+        self.prepare_get("fmi2GetString", vrs, "String")?;
+        Ok(vrs.iter().map(|&vr| self.core.values.string(vr)).collect())
+    }
+
+    /// Checks that `vr` may be written now; the value checks come from the caller.
+    fn settable(&self, function: &str, vr: u32, type_name: &str) -> Result<&'static Var> {
+        let var = self.var(function, vr, type_name)?;
+        let ok = match self.core.state {
+            State::Instantiated | State::InitializationMode => var.settable_before_init(),
+            State::StepComplete => var.settable_after_init(),
+            _ => false,
+        };
+        if ok {
+            Ok(var)
+        } else {
+            Err(Failure::error(format!(
+                "{function}: variable \"{}\" ({:?}, {:?}) cannot be set in state {:?}",
+                var.name, var.causality, var.variability, self.core.state
+            )))
+        }
+    }
+
+    /// Every value is checked before any is written, so a rejected call changes nothing.
+    fn set_all<T: Copy>(
+        &mut self,
+        function: &str,
+        type_name: &str,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Var, T) -> std::result::Result<(), String>,
+        write: impl Fn(&mut Values, u32, T),
+    ) -> Result<()> {
+        self.check(function, state::set_values())?;
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let var = self.settable(function, vr, type_name)?;
+            check(var, v).map_err(|e| {
+                Failure::error(format!("{function}: variable \"{}\": {e}", var.name))
+            })?;
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            write(&mut self.core.values, vr, v);
+        }
+        if self.core.state != State::StepComplete && !vrs.is_empty() {
+            self.core.dirty = true;
+        }
+        Ok(())
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        self.set_all("fmi2SetReal", "Real", vrs, values, check_real, Values::set_real)
+    }
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        self.set_all(
+            "fmi2SetInteger",
+            "Integer",
+            vrs,
+            values,
+            check_integer,
+            Values::set_integer,
+        )
+    }
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
+        self.set_all(
+            "fmi2SetBoolean",
+            "Boolean",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            Values::set_boolean,
+        )
+    }
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
+        self.set_all(
+            "fmi2SetString",
+            "String",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |store, vr, v| store.set_string(vr, v),
+        )
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.check("fmi2DoStep", state::do_step())?;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(Failure::error(format!(
+                "fmi2DoStep: communicationStepSize must be > 0 and finite, got {h}"
+            )));
+        }
+        if !t.is_finite() || (t - self.core.time).abs() > time_tolerance(self.core.time, h) {
+            return Err(Failure::error(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the instance's time {}",
+                self.core.time
+            )));
+        }
+        let model = self
+            .core
+            .model
+            .as_mut()
+            .ok_or_else(|| Failure::error("fmi2DoStep: model not initialized"))?;
+        match model.do_step(&mut self.core.values, t, h) {
+            Ok(()) => {
+                self.core.time = t + h;
+                Ok(())
+            }
+            Err(e) => {
+                self.core.state = State::Error;
+                Err(Failure::error(format!("fmi2DoStep at t = {t}: {e}")))
+            }
+        }
+    }
+
+    pub fn snapshot(&self) -> Result<Snapshot<M>> {
+        self.check("fmi2GetFMUstate", state::fmu_state())?;
+        Ok(self.core.clone())
+    }
+
+    pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Result<()> {
+        self.check("fmi2SetFMUstate", state::fmu_state())?;
+        self.core.clone_from(snapshot);
+        Ok(())
+    }
+}
+
+fn check_real(var: &Var, v: f64) -> std::result::Result<(), String> {
+    if !v.is_finite() {
+        return Err(format!("value {v} is not a finite number"));
+    }
+    if let Kind::Real { min, max, unit, .. } = var.kind
+        && !(min <= v && v <= max)
+    {
+        let unit = unit.map(|u| format!(" {u}")).unwrap_or_default();
+        return Err(format!("value {v} is outside the valid range [{min}, {max}]{unit}"));
+    }
+    Ok(())
+}
+
+fn check_integer(var: &Var, v: i32) -> std::result::Result<(), String> {
+    if let Kind::Integer { min, max, .. } = var.kind
+        && !(min <= v && v <= max)
+    {
+        return Err(format!("value {v} is outside the valid range [{min}, {max}]"));
+    }
+    Ok(())
+}

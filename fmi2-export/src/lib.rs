@@ -1,0 +1,75 @@
+//! The FMI 2.0 Co-Simulation export layer of Schuler.
+//!
+//! An FMU crate implements [`Model`] — its variable table, how it builds itself from the
+//! parameters, and its step — and calls [`export_fmu!`] once. Everything FMI is here: the C entry
+//! points, the state machine, argument checks, logging, FMU state get/set/serialize, and the
+//! `modelDescription.xml` generated from the same table.
+//!
+//! Value references are indices into [`Model::VARIABLES`]; a model names them with
+//! [`vr_of`] so that a renamed variable fails to compile instead of reading the wrong slot.
+
+pub mod abi;
+mod describe;
+mod exports;
+mod instance;
+mod resource;
+mod serialize;
+pub mod state;
+mod values;
+mod var;
+
+pub use describe::{guid, model_description, model_description_xml};
+pub use instance::{Failure, Instance, LOG_CATEGORIES, Snapshot};
+pub use model_description::{Causality, Initial, Variability};
+pub use resource::resource_path;
+pub use serialize::{deserialize, serialize};
+pub use values::Values;
+pub use var::{Kind, Var, vr_of};
+
+/// What a model may know about its instance when it builds itself.
+#[derive(Debug, Clone, Copy)]
+pub struct Context<'a> {
+    pub instance_name: &'a str,
+    /// The unpacked `resources/` folder, when the importer gave one.
+    pub resources: Option<&'a std::path::Path>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+/// The `DefaultExperiment` of the model description.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// A co-simulation model: a variable table, an initialization and a step.
+///
+/// The model is rebuilt by [`Model::initialize`] from the values of its parameters whenever
+/// they change before the end of initialization, and it is cloned and serialized as part of the
+/// FMU state, so it holds only plain data.
+pub trait Model: Sized + Clone + serde::Serialize + serde::de::DeserializeOwned + 'static {
+    const MODEL_NAME: &'static str;
+    /// The FMI `modelIdentifier`: the name of the shared library in the FMU.
+    const MODEL_IDENTIFIER: &'static str;
+    const DESCRIPTION: &'static str;
+    const VERSION: &'static str;
+    const VARIABLES: &'static [Var];
+    const DEFAULT_EXPERIMENT: Experiment;
+
+    /// Builds the model from the parameter and input values at the start time and writes the
+    /// initial outputs. An `Err` names the offending parameter and its valid range.
+    fn initialize(ctx: &Context, values: &mut Values) -> Result<Self, String>;
+
+    /// Advances from `t` to `t + h`: reads the inputs from `values`, writes the outputs.
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), String>;
+}
+
+/// Exports every FMI 2.0 function for `$model` from the cdylib this is expanded in.
+#[macro_export]
+macro_rules! export_fmu {
+    ($model:ty) => {
+        $crate::__export_fmu_functions!($model);
+    };
+}

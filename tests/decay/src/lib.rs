@@ -1,0 +1,116 @@
+//! A test FMU with real dynamics whose exact solution is known:
+//! dx/dt = −k·x + u, x(0) = x0. For an input held over a step (zero-order hold) the step
+//! x(t+h) = u/k + (x − u/k)·e^(−k·h) is exact, so any master stepping it reproduces
+//! x(t) = u/k + (x0 − u/k)·e^(−k·t) for constant u to rounding error.
+
+use fmi2_export::{Context, Experiment, Model, Values, Var, export_fmu, vr_of};
+use serde::{Deserialize, Serialize};
+
+const VARIABLES: &[Var] = &[
+    Var::param("k", 1.0)
+        .unit("1/s")
+        .range(0.0, 1e6)
+        .describe("Decay rate"),
+    Var::param("x0", 1.0).describe("Initial state"),
+    Var::param_string("method", "exact")
+        .describe("Integration: \"exact\" (exponential) or \"euler\" (explicit Euler sub-steps)"),
+    Var::param_int("substeps", 1)
+        .range_int(1, 1000)
+        .describe("Explicit Euler sub-steps per communication step"),
+    Var::param_bool("frozen", false)
+        .tunable()
+        .describe("Hold the state constant while true"),
+    Var::input("u", 0.0).describe("Forcing input"),
+    Var::output("x").describe("State"),
+    Var::output("der_x").unit("1/s").describe("dx/dt at the communication point"),
+    Var::output_int("steps").describe("Number of completed doSteps"),
+];
+
+const K: u32 = vr_of(VARIABLES, "k");
+const X0: u32 = vr_of(VARIABLES, "x0");
+const METHOD: u32 = vr_of(VARIABLES, "method");
+const SUBSTEPS: u32 = vr_of(VARIABLES, "substeps");
+const FROZEN: u32 = vr_of(VARIABLES, "frozen");
+const U: u32 = vr_of(VARIABLES, "u");
+const X: u32 = vr_of(VARIABLES, "x");
+const DER_X: u32 = vr_of(VARIABLES, "der_x");
+const STEPS: u32 = vr_of(VARIABLES, "steps");
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+enum Method {
+    Exact,
+    Euler { substeps: i32 },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Decay {
+    k: f64,
+    x: f64,
+    method: Method,
+    steps: i32,
+}
+
+impl Decay {
+    fn write_outputs(&self, values: &mut Values) {
+        values.set_real(X, self.x);
+        values.set_real(DER_X, -self.k * self.x + values.real(U));
+        values.set_integer(STEPS, self.steps);
+    }
+}
+
+impl Model for Decay {
+    const MODEL_NAME: &'static str = "Decay";
+    const MODEL_IDENTIFIER: &'static str = "decay";
+    const DESCRIPTION: &'static str = "First-order decay dx/dt = -k x + u with an exact step";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const VARIABLES: &'static [Var] = VARIABLES;
+    const DEFAULT_EXPERIMENT: Experiment = Experiment {
+        start_time: 0.0,
+        stop_time: 5.0,
+        step_size: 0.01,
+    };
+
+    fn initialize(_ctx: &Context, values: &mut Values) -> Result<Self, String> {
+        let method = match values.string(METHOD) {
+            "exact" => Method::Exact,
+            "euler" => Method::Euler {
+                substeps: values.integer(SUBSTEPS),
+            },
+            other => {
+                return Err(format!(
+                    "parameter \"method\": unknown value \"{other}\" (valid: exact, euler)"
+                ));
+            }
+        };
+        let model = Decay {
+            k: values.real(K),
+            x: values.real(X0),
+            method,
+            steps: 0,
+        };
+        model.write_outputs(values);
+        Ok(model)
+    }
+
+    fn do_step(&mut self, values: &mut Values, _t: f64, h: f64) -> Result<(), String> {
+        let u = values.real(U);
+        if !values.boolean(FROZEN) {
+            self.x = match self.method {
+                Method::Exact if self.k == 0.0 => self.x + u * h,
+                Method::Exact => {
+                    let x_inf = u / self.k;
+                    x_inf + (self.x - x_inf) * (-self.k * h).exp()
+                }
+                Method::Euler { substeps } => {
+                    let dt = h / f64::from(substeps);
+                    (0..substeps).fold(self.x, |x, _| x + dt * (-self.k * x + u))
+                }
+            };
+        }
+        self.steps = self.steps.saturating_add(1);
+        self.write_outputs(values);
+        Ok(())
+    }
+}
+
+export_fmu!(Decay);
