@@ -153,7 +153,9 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, function: &str, what: &str) -> Res
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
-        Err(Failure::error(format!("{function}: {what} is NULL but n = {n}")))
+        Err(Failure::error(format!(
+            "{function}: {what} is NULL but n = {n}"
+        )))
     } else {
         // SAFETY: non-NULL and, by this function's contract, valid for `n` elements.
         Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -166,7 +168,9 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, function: &str, what: &str) -> R
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
-        Err(Failure::error(format!("{function}: {what} is NULL but n = {n}")))
+        Err(Failure::error(format!(
+            "{function}: {what} is NULL but n = {n}"
+        )))
     } else {
         // SAFETY: non-NULL and, by this function's contract, valid for writing `n` elements.
         Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -244,8 +248,8 @@ pub unsafe fn instantiate<M: Model>(
         }
         let expected = describe::guid::<M>();
         // SAFETY: NULL or NUL-terminated as FMI requires.
-        let given = unsafe { string(fmu_guid, "fmi2Instantiate", "fmuGUID") }
-            .map_err(|f| f.message)?;
+        let given =
+            unsafe { string(fmu_guid, "fmi2Instantiate", "fmuGUID") }.map_err(|f| f.message)?;
         if given != expected {
             return Err(format!(
                 "fmuGUID \"{given}\" does not match this binary's \"{expected}\" \
@@ -348,8 +352,16 @@ macro_rules! simple {
     };
 }
 
-simple!(enter_initialization_mode, "fmi2EnterInitializationMode", enter_initialization_mode);
-simple!(exit_initialization_mode, "fmi2ExitInitializationMode", exit_initialization_mode);
+simple!(
+    enter_initialization_mode,
+    "fmi2EnterInitializationMode",
+    enter_initialization_mode
+);
+simple!(
+    exit_initialization_mode,
+    "fmi2ExitInitializationMode",
+    exit_initialization_mode
+);
 simple!(terminate, "fmi2Terminate", terminate);
 simple!(reset, "fmi2Reset", reset);
 
@@ -511,7 +523,10 @@ pub unsafe fn set_boolean<M: Model>(
     // SAFETY: forwarded contract.
     unsafe {
         with::<M>(c, F, |comp| {
-            let values: Vec<bool> = slice(value, n, F, "value")?.iter().map(|&b| b != 0).collect();
+            let values: Vec<bool> = slice(value, n, F, "value")?
+                .iter()
+                .map(|&b| b != 0)
+                .collect();
             comp.instance.set_boolean(slice(vr, n, F, "vr")?, &values)
         })
     }

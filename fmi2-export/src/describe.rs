@@ -17,10 +17,15 @@ impl Fnv128 {
     fn bytes(&mut self, bytes: &[u8]) {
         for &b in bytes {
             self.0 ^= u128::from(b);
-            self.0 = self.0.wrapping_mul(0x0000_0000_0100_0000_0000_0000_0000_013b);
+            self.0 = self
+                .0
+                .wrapping_mul(0x0000_0000_0100_0000_0000_0000_0000_013b);
         }
         // Field separator so that ("ab","c") and ("a","bc") differ.
-        self.0 = self.0.wrapping_mul(0x0000_0000_0100_0000_0000_0000_0000_013b) ^ 0xff;
+        self.0 = self
+            .0
+            .wrapping_mul(0x0000_0000_0100_0000_0000_0000_0000_013b)
+            ^ 0xff;
     }
     fn str(&mut self, s: &str) {
         self.bytes(s.as_bytes());

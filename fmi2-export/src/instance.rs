@@ -31,7 +31,10 @@ pub type Result<T> = std::result::Result<T, Failure>;
 
 /// The log categories every FMU declares; messages of status OK go to `logEvents`.
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
-    ("logEvents", "Informational messages: initialization, steps, state changes"),
+    (
+        "logEvents",
+        "Informational messages: initialization, steps, state changes",
+    ),
     ("logStatusWarning", "Messages of status fmi2Warning"),
     ("logStatusError", "Messages of status fmi2Error"),
     ("logStatusFatal", "Messages of status fmi2Fatal"),
@@ -119,10 +122,7 @@ impl<M: Model> Instance<M> {
         } else {
             Err(Failure {
                 fatal: self.core.state == State::Fatal,
-                message: format!(
-                    "{function} is not allowed in state {:?}",
-                    self.core.state
-                ),
+                message: format!("{function} is not allowed in state {:?}", self.core.state),
             })
         }
     }
@@ -175,7 +175,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
-        self.check("fmi2EnterInitializationMode", state::enter_initialization_mode())?;
+        self.check(
+            "fmi2EnterInitializationMode",
+            state::enter_initialization_mode(),
+        )?;
         self.core.state = State::InitializationMode;
         Ok(())
     }
@@ -203,7 +206,10 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        self.check("fmi2ExitInitializationMode", state::exit_initialization_mode())?;
+        self.check(
+            "fmi2ExitInitializationMode",
+            state::exit_initialization_mode(),
+        )?;
         self.ensure_model()?;
         self.core.state = State::StepComplete;
         Ok(())
@@ -329,7 +335,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        self.set_all("fmi2SetReal", "Real", vrs, values, check_real, Values::set_real)
+        self.set_all(
+            "fmi2SetReal",
+            "Real",
+            vrs,
+            values,
+            check_real,
+            Values::set_real,
+        )
     }
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.set_all(
@@ -412,7 +425,9 @@ fn check_real(var: &Var, v: f64) -> std::result::Result<(), String> {
         && !(min <= v && v <= max)
     {
         let unit = unit.map(|u| format!(" {u}")).unwrap_or_default();
-        return Err(format!("value {v} is outside the valid range [{min}, {max}]{unit}"));
+        return Err(format!(
+            "value {v} is outside the valid range [{min}, {max}]{unit}"
+        ));
     }
     Ok(())
 }
@@ -421,7 +436,9 @@ fn check_integer(var: &Var, v: i32) -> std::result::Result<(), String> {
     if let Kind::Integer { min, max, .. } = var.kind
         && !(min <= v && v <= max)
     {
-        return Err(format!("value {v} is outside the valid range [{min}, {max}]"));
+        return Err(format!(
+            "value {v} is outside the valid range [{min}, {max}]"
+        ));
     }
     Ok(())
 }

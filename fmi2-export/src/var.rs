@@ -73,7 +73,12 @@ impl Var {
 
     /// A fixed Real parameter.
     pub const fn param(name: &'static str, start: f64) -> Var {
-        Var::new(name, Causality::Parameter, Variability::Fixed, real(Some(start)))
+        Var::new(
+            name,
+            Causality::Parameter,
+            Variability::Fixed,
+            real(Some(start)),
+        )
     }
     pub const fn param_int(name: &'static str, start: i32) -> Var {
         let kind = Kind::Integer {
@@ -93,7 +98,12 @@ impl Var {
     }
     /// A continuous Real input.
     pub const fn input(name: &'static str, start: f64) -> Var {
-        Var::new(name, Causality::Input, Variability::Continuous, real(Some(start)))
+        Var::new(
+            name,
+            Causality::Input,
+            Variability::Continuous,
+            real(Some(start)),
+        )
     }
     /// A continuous Real output, calculated by the model.
     pub const fn output(name: &'static str) -> Var {
@@ -126,7 +136,10 @@ impl Var {
         self
     }
     pub const fn display_unit(mut self, display: &'static str) -> Var {
-        if let Kind::Real { display_unit: d, .. } = &mut self.kind {
+        if let Kind::Real {
+            display_unit: d, ..
+        } = &mut self.kind
+        {
             *d = Some(display);
         }
         self

@@ -22,7 +22,9 @@ const VARIABLES: &[Var] = &[
         .describe("Hold the state constant while true"),
     Var::input("u", 0.0).describe("Forcing input"),
     Var::output("x").describe("State"),
-    Var::output("der_x").unit("1/s").describe("dx/dt at the communication point"),
+    Var::output("der_x")
+        .unit("1/s")
+        .describe("dx/dt at the communication point"),
     Var::output_int("steps").describe("Number of completed doSteps"),
 ];
 

@@ -1,0 +1,57 @@
+//! CSV text as numerical tools read it back: shortest round-trip numbers, quoted strings.
+
+/// The shortest text that parses back to the same `f64`, in plain notation where that stays
+/// short and in exponent notation otherwise.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || (1e-4..1e15).contains(&a) {
+        format!("{x}")
+    } else if x.is_finite() {
+        format!("{x:e}")
+    } else if x.is_nan() {
+        "nan".to_owned()
+    } else if x > 0.0 {
+        "inf".to_owned()
+    } else {
+        "-inf".to_owned()
+    }
+}
+
+/// A field quoted when it holds a separator, quote or line break.
+pub fn field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_round_trip_bit_for_bit() {
+        for x in [
+            0.1,
+            1e-300,
+            -0.0020610942203,
+            6378137.0,
+            5e15,
+            -3.25e-7,
+            1.0 / 3.0,
+        ] {
+            let back: f64 = number(x).parse().unwrap();
+            assert_eq!(back.to_bits(), x.to_bits(), "{x}");
+        }
+        assert_eq!(number(3600.0), "3600");
+        assert_eq!(number(1e-300), "1e-300");
+    }
+
+    #[test]
+    fn fields_with_commas_are_quoted() {
+        assert_eq!(field("a,b"), "\"a,b\"");
+        assert_eq!(field("say \"hi\""), "\"say \"\"hi\"\"\"");
+        assert_eq!(field("plain"), "plain");
+    }
+}
