@@ -233,7 +233,7 @@ macro_rules! __export_fmu_functions {
                 fmi2EnterEventMode(),
                 fmi2NewDiscreteStates(_info: *mut fmi2EventInfo),
                 fmi2EnterContinuousTimeMode(),
-                fmi2CompletedIntegratorStep(_a: fmi2Boolean, _b: *mut fmi2Boolean, _c: *mut fmi2Boolean),
+                fmi2CompletedIntegratorStep(_no_prior: fmi2Boolean, _enter_event_mode: *mut fmi2Boolean, _terminate: *mut fmi2Boolean),
                 fmi2SetTime(_t: fmi2Real),
                 fmi2SetContinuousStates(_x: *const fmi2Real, _n: usize),
                 fmi2GetDerivatives(_x: *mut fmi2Real, _n: usize),

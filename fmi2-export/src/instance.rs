@@ -143,12 +143,20 @@ impl<M: Model> Instance<M> {
                 })?;
             indices.push(i);
         }
-        self.logging_on = on;
+        // FMI 2.0.4 §2.1.5: no categories switches all; `on` with categories enables exactly
+        // those; `off` with categories disables those and leaves the others.
         if indices.is_empty() {
+            self.logging_on = on;
             self.categories = [on; LOG_CATEGORIES.len()];
+        } else if on {
+            self.logging_on = true;
+            self.categories = [false; LOG_CATEGORIES.len()];
+            for i in indices {
+                self.categories[i] = true;
+            }
         } else {
             for i in indices {
-                self.categories[i] = on;
+                self.categories[i] = false;
             }
         }
         Ok(())
@@ -162,7 +170,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         if let Some(stop) = stop
-            && !(stop >= start)
+            && (stop.is_nan() || stop < start)
         {
             return Err(Failure::error(format!(
                 "fmi2SetupExperiment: stopTime ({stop}) must be >= startTime ({start})"

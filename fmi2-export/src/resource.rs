@@ -14,6 +14,7 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
             // file:///p, or file://localhost/p
             Some(0) => after,
             Some(i) if &after[..i] == "localhost" => &after[i..],
+            None if after == "localhost" => "/",
             // file://p/q written by importers that forget the empty authority
             Some(_) | None => return Ok(PathBuf::from(format!("/{}", decode(after, uri)?))),
         }

@@ -1,2 +1,295 @@
-//! The truth-flight FMU (modelIdentifier `truth`). Its physics arrives with the truth-flight
-//! issue; until then the crate exports nothing.
+//! The truth-flight FMU (modelIdentifier `truth`): the true flight over a rotating WGS-84
+//! earth — position, NED velocity, attitude — and the signals a perfect strapdown IMU on it
+//! would measure: specific force and angular rate in the body frame, and their increments.
+//!
+//! The mission is flown once at initialization ([`trajectory::build`]); each step then only
+//! evaluates the flight at the new time.
+
+pub mod cheb;
+pub mod mission;
+pub mod trajectory;
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use fmi2_export::{Context, Experiment, Model, Values, Var, export_fmu, vr_of};
+use schuler_nav::gravity::GravityModel;
+use serde::{Deserialize, Serialize};
+
+use mission::{LONDON, LONDON_AMSTERDAM, Mission, SEED_ALT, SEED_DURATION};
+use trajectory::{Sample, Trajectory};
+
+const VARIABLES: &[Var] = &[
+    Var::param_string("mission", "london-amsterdam").describe(
+        "london-amsterdam, london-glasgow (seed Tables 1-2), custom (the parameters below), \
+         or the path of a TOML mission file",
+    ),
+    Var::param_string("gravity_model", "wgs84")
+        .describe("wgs84 (Somigliana with height terms) or seed (seed eqs. 1-2)"),
+    Var::param("lat0", LONDON.0)
+        .angle()
+        .range(-FRAC_PI_2, FRAC_PI_2)
+        .describe("custom mission: start latitude"),
+    Var::param("lon0", LONDON.1)
+        .angle()
+        .range(-PI, PI)
+        .describe("custom mission: start longitude"),
+    Var::param("alt0", SEED_ALT)
+        .unit("m")
+        .range(-500.0, 100_000.0)
+        .describe("custom mission: start height above the ellipsoid"),
+    Var::param("v_north", LONDON_AMSTERDAM.0)
+        .unit("m/s")
+        .range(-2000.0, 2000.0)
+        .describe("custom mission: constant north velocity"),
+    Var::param("v_east", LONDON_AMSTERDAM.1)
+        .unit("m/s")
+        .range(-2000.0, 2000.0)
+        .describe("custom mission: constant east velocity"),
+    Var::param("v_down", 0.0)
+        .unit("m/s")
+        .range(-2000.0, 2000.0)
+        .describe("custom mission: constant down velocity"),
+    Var::param("duration", SEED_DURATION)
+        .unit("s")
+        .range(0.0, 1e7)
+        .describe("custom mission: flight time, > 0"),
+    Var::output("lat").angle().describe("Geodetic latitude"),
+    Var::output("lon")
+        .angle()
+        .describe("Longitude, in (-pi, pi]"),
+    Var::output("alt")
+        .unit("m")
+        .describe("Height above the WGS-84 ellipsoid"),
+    Var::output("v_north")
+        .unit("m/s")
+        .describe("Velocity w.r.t. the earth, north"),
+    Var::output("v_east")
+        .unit("m/s")
+        .describe("Velocity w.r.t. the earth, east"),
+    Var::output("v_down")
+        .unit("m/s")
+        .describe("Velocity w.r.t. the earth, down"),
+    Var::output("roll")
+        .angle()
+        .describe("3-2-1 Euler roll of body FRD w.r.t. NED"),
+    Var::output("pitch")
+        .angle()
+        .describe("3-2-1 Euler pitch of body FRD w.r.t. NED"),
+    Var::output("yaw")
+        .angle()
+        .describe("3-2-1 Euler yaw (heading) of body FRD w.r.t. NED"),
+    Var::output("f_x")
+        .unit("m/s2")
+        .describe("True specific force, body x"),
+    Var::output("f_y")
+        .unit("m/s2")
+        .describe("True specific force, body y"),
+    Var::output("f_z")
+        .unit("m/s2")
+        .describe("True specific force, body z"),
+    Var::output("w_x")
+        .unit("rad/s")
+        .describe("True angular rate w.r.t. inertial space, body x"),
+    Var::output("w_y")
+        .unit("rad/s")
+        .describe("True angular rate w.r.t. inertial space, body y"),
+    Var::output("w_z")
+        .unit("rad/s")
+        .describe("True angular rate w.r.t. inertial space, body z"),
+    Var::output("dtheta_x")
+        .unit("rad")
+        .describe("Angle increment since the start: integral of w_x"),
+    Var::output("dtheta_y")
+        .unit("rad")
+        .describe("Angle increment since the start: integral of w_y"),
+    Var::output("dtheta_z")
+        .unit("rad")
+        .describe("Angle increment since the start: integral of w_z"),
+    Var::output("dvel_x")
+        .unit("m/s")
+        .describe("Velocity increment since the start: integral of f_x"),
+    Var::output("dvel_y")
+        .unit("m/s")
+        .describe("Velocity increment since the start: integral of f_y"),
+    Var::output("dvel_z")
+        .unit("m/s")
+        .describe("Velocity increment since the start: integral of f_z"),
+    Var::output("lat_rate")
+        .unit("rad/s")
+        .describe("dlat/dt = v_N/(R_N+h)"),
+    Var::output("lon_rate")
+        .unit("rad/s")
+        .describe("dlon/dt = v_E/((R_E+h) cos lat)"),
+    Var::output("w_in_n")
+        .unit("rad/s")
+        .describe("Angular rate of NED w.r.t. inertial, north"),
+    Var::output("w_in_e")
+        .unit("rad/s")
+        .describe("Angular rate of NED w.r.t. inertial, east"),
+    Var::output("w_in_d")
+        .unit("rad/s")
+        .describe("Angular rate of NED w.r.t. inertial, down"),
+    Var::output("gravity")
+        .unit("m/s2")
+        .describe("Magnitude of local gravity"),
+];
+
+const MISSION: u32 = vr_of(VARIABLES, "mission");
+const GRAVITY_MODEL: u32 = vr_of(VARIABLES, "gravity_model");
+const LAT0: u32 = vr_of(VARIABLES, "lat0");
+const LON0: u32 = vr_of(VARIABLES, "lon0");
+const ALT0: u32 = vr_of(VARIABLES, "alt0");
+const V_NORTH0: u32 = vr_of(VARIABLES, "v_north");
+const V_EAST0: u32 = vr_of(VARIABLES, "v_east");
+const V_DOWN0: u32 = vr_of(VARIABLES, "v_down");
+const DURATION: u32 = vr_of(VARIABLES, "duration");
+/// The outputs are contiguous in the table, in the order [`write`] fills them.
+const FIRST_OUTPUT: u32 = vr_of(VARIABLES, "lat");
+
+/// Time past the mission end that a master's rounding may ask for.
+const END_TOLERANCE: f64 = 1e-6;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Truth {
+    trajectory: Trajectory,
+}
+
+/// Resolves the `mission` parameter.
+pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
+    let name = values.string(MISSION);
+    if let Some(m) = Mission::built_in(name) {
+        return Ok(m);
+    }
+    if name == "custom" {
+        let duration = values.real(DURATION);
+        if !(duration > 0.0) {
+            return Err(format!(
+                "parameter \"duration\" = {duration} s: must be > 0 (valid range (0, 1e7] s)"
+            ));
+        }
+        return Ok(Mission::constant_velocity(
+            values.real(LAT0),
+            values.real(LON0),
+            values.real(ALT0),
+            [
+                values.real(V_NORTH0),
+                values.real(V_EAST0),
+                values.real(V_DOWN0),
+            ],
+            duration,
+        ));
+    }
+    let path = std::path::Path::new(name);
+    let candidates = [
+        Some(path.to_path_buf()),
+        ctx.resources.map(|r| r.join(path)),
+    ];
+    let Some(file) = candidates.into_iter().flatten().find(|p| p.is_file()) else {
+        return Err(format!(
+            "parameter \"mission\": unknown mission \"{name}\" (valid: {}, or the path of a \
+             TOML mission file)",
+            mission::BUILT_IN.join(", ")
+        ));
+    };
+    let text = std::fs::read_to_string(&file)
+        .map_err(|e| format!("parameter \"mission\": cannot read {}: {e}", file.display()))?;
+    Mission::from_toml(&text).map_err(|e| format!("mission file {}: {e}", file.display()))
+}
+
+fn write(values: &mut Values, s: &Sample) {
+    let outputs = [
+        s.lat,
+        s.lon,
+        s.alt,
+        s.v_n[0],
+        s.v_n[1],
+        s.v_n[2],
+        s.euler[0],
+        s.euler[1],
+        s.euler[2],
+        s.f_b[0],
+        s.f_b[1],
+        s.f_b[2],
+        s.w_b[0],
+        s.w_b[1],
+        s.w_b[2],
+        s.dtheta[0],
+        s.dtheta[1],
+        s.dtheta[2],
+        s.dvel[0],
+        s.dvel[1],
+        s.dvel[2],
+        s.lat_rate,
+        s.lon_rate,
+        s.w_in_n[0],
+        s.w_in_n[1],
+        s.w_in_n[2],
+        s.gravity,
+    ];
+    for (i, x) in outputs.into_iter().enumerate() {
+        values.set_real(FIRST_OUTPUT + i as u32, x);
+    }
+}
+
+impl Model for Truth {
+    const MODEL_NAME: &'static str = "SchulerTruth";
+    const MODEL_IDENTIFIER: &'static str = "truth";
+    const DESCRIPTION: &'static str =
+        "True flight over a rotating WGS-84 earth and the exact signals of a perfect strapdown IMU";
+    const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const VARIABLES: &'static [Var] = VARIABLES;
+    const DEFAULT_EXPERIMENT: Experiment = Experiment {
+        start_time: 0.0,
+        stop_time: SEED_DURATION,
+        step_size: 0.01,
+    };
+
+    fn initialize(ctx: &Context, values: &mut Values) -> Result<Self, String> {
+        let gravity: GravityModel = values
+            .string(GRAVITY_MODEL)
+            .parse()
+            .map_err(|e| format!("parameter \"gravity_model\": {e}"))?;
+        let mission = mission_from(values, ctx)?;
+        let mut trajectory = trajectory::build(&mission, gravity)?;
+        if ctx.start_time != 0.0 {
+            return Err(format!(
+                "the mission starts at t = 0; startTime {} is not supported",
+                ctx.start_time
+            ));
+        }
+        write(values, &trajectory.sample(0.0));
+        Ok(Truth { trajectory })
+    }
+
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), String> {
+        let end = self.trajectory.end_time();
+        let t1 = t + h;
+        if t1 > end + END_TOLERANCE {
+            return Err(format!(
+                "the mission ends at t = {end} s; cannot step to {t1} s"
+            ));
+        }
+        write(values, &self.trajectory.sample(t1.min(end)));
+        Ok(())
+    }
+}
+
+export_fmu!(Truth);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_outputs_are_contiguous_in_write_order() {
+        let names = [
+            "lat", "lon", "alt", "v_north", "v_east", "v_down", "roll", "pitch", "yaw", "f_x",
+            "f_y", "f_z", "w_x", "w_y", "w_z", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x",
+            "dvel_y", "dvel_z", "lat_rate", "lon_rate", "w_in_n", "w_in_e", "w_in_d", "gravity",
+        ];
+        for (i, n) in names.iter().enumerate() {
+            assert_eq!(VARIABLES[FIRST_OUTPUT as usize + i].name, *n);
+        }
+        assert_eq!(VARIABLES.len(), FIRST_OUTPUT as usize + names.len());
+    }
+}

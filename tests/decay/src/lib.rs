@@ -99,10 +99,8 @@ impl Model for Decay {
         if !values.boolean(FROZEN) {
             self.x = match self.method {
                 Method::Exact if self.k == 0.0 => self.x + u * h,
-                Method::Exact => {
-                    let x_inf = u / self.k;
-                    x_inf + (self.x - x_inf) * (-self.k * h).exp()
-                }
+                // x·e^(−kh) + u·(1 − e^(−kh))/k, with expm1 so that a small k loses nothing.
+                Method::Exact => self.x * (-self.k * h).exp() - u * (-self.k * h).exp_m1() / self.k,
                 Method::Euler { substeps } => {
                     let dt = h / f64::from(substeps);
                     (0..substeps).fold(self.x, |x, _| x + dt * (-self.k * x + u))
