@@ -145,8 +145,9 @@ mod tests {
     fn fit_interpolates_and_converges_for_a_smooth_function() {
         let s = fit_fn(|t| (0.7 * t).exp());
         for tau in [-1.0, -0.3, 0.0, 0.55, 1.0] {
-            // e^{0.7τ}: the degree-16 error is ~0.35^17/17! ≈ 1e-22, so rounding is all that's left.
-            assert!((s.eval(tau) - (0.7 * tau).exp()).abs() < 1e-15, "{tau}");
+            // e^{0.7τ}: the degree-16 error is ~0.35^17/17! ≈ 1e-22, so only the rounding of
+            // the 17-term sums is left: a few ulp of values up to 2.
+            assert!((s.eval(tau) - (0.7 * tau).exp()).abs() < 1e-14, "{tau}");
         }
     }
 
@@ -156,11 +157,10 @@ mod tests {
         let s = fit_fn(|t| 3.0 * t.powi(4) - t + 2.0);
         let d = s.derivative();
         let i = s.integral();
+        // Differentiation weighs the rounding of c_k by up to 2k², about 500 for k = 16.
         for tau in [-1.0, -0.5, 0.1, 0.9, 1.0] {
-            assert!(
-                (d.eval(tau) - (12.0 * tau.powi(3) - 1.0)).abs() < 1e-12,
-                "d {tau}"
-            );
+            let err = (d.eval(tau) - (12.0 * tau.powi(3) - 1.0)).abs();
+            assert!(err < 1e-11, "d {tau}: {err}");
             let exact = 0.6 * (tau.powi(5) + 1.0) - (tau * tau - 1.0) / 2.0 + 2.0 * (tau + 1.0);
             assert!((i.eval(tau) - exact).abs() < 1e-13, "i {tau}");
         }

@@ -37,15 +37,15 @@ const VARIABLES: &[Var] = &[
         .unit("m")
         .range(-500.0, 100_000.0)
         .describe("custom mission: start height above the ellipsoid"),
-    Var::param("v_north", LONDON_AMSTERDAM.0)
+    Var::param("v_north0", LONDON_AMSTERDAM.0)
         .unit("m/s")
         .range(-2000.0, 2000.0)
         .describe("custom mission: constant north velocity"),
-    Var::param("v_east", LONDON_AMSTERDAM.1)
+    Var::param("v_east0", LONDON_AMSTERDAM.1)
         .unit("m/s")
         .range(-2000.0, 2000.0)
         .describe("custom mission: constant east velocity"),
-    Var::param("v_down", 0.0)
+    Var::param("v_down0", 0.0)
         .unit("m/s")
         .range(-2000.0, 2000.0)
         .describe("custom mission: constant down velocity"),
@@ -139,9 +139,9 @@ const GRAVITY_MODEL: u32 = vr_of(VARIABLES, "gravity_model");
 const LAT0: u32 = vr_of(VARIABLES, "lat0");
 const LON0: u32 = vr_of(VARIABLES, "lon0");
 const ALT0: u32 = vr_of(VARIABLES, "alt0");
-const V_NORTH0: u32 = vr_of(VARIABLES, "v_north");
-const V_EAST0: u32 = vr_of(VARIABLES, "v_east");
-const V_DOWN0: u32 = vr_of(VARIABLES, "v_down");
+const V_NORTH0: u32 = vr_of(VARIABLES, "v_north0");
+const V_EAST0: u32 = vr_of(VARIABLES, "v_east0");
+const V_DOWN0: u32 = vr_of(VARIABLES, "v_down0");
 const DURATION: u32 = vr_of(VARIABLES, "duration");
 /// The outputs are contiguous in the table, in the order [`write`] fills them.
 const FIRST_OUTPUT: u32 = vr_of(VARIABLES, "lat");
@@ -291,5 +291,13 @@ mod tests {
             assert_eq!(VARIABLES[FIRST_OUTPUT as usize + i].name, *n);
         }
         assert_eq!(VARIABLES.len(), FIRST_OUTPUT as usize + names.len());
+    }
+}
+
+#[cfg(test)]
+mod description {
+    #[test]
+    fn the_model_description_is_valid() {
+        fmi2_export::model_description_xml::<super::Truth>().unwrap();
     }
 }
