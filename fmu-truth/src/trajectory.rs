@@ -30,7 +30,9 @@ use crate::mission::{self, Extent, Leg, Mission};
 
 /// Indices of the fitted outputs.
 pub mod out {
-    pub const N_E: usize = 0; // n-vector x, y, z
+    /// n-vector x, y, z; or, on a [`super::Segment`] away from the poles, latitude and
+    /// unwrapped longitude in the first two.
+    pub const N_E: usize = 0;
     pub const H: usize = 3;
     pub const V_N: usize = 4; // north, east, down
     pub const EULER: usize = 7; // roll, pitch, yaw (unwrapped)
@@ -50,14 +52,37 @@ pub mod out {
 const CONVERGED: f64 = 1e-14;
 const MAX_SEGMENT: f64 = 60.0;
 const MIN_SEGMENT: f64 = 1e-3;
+/// Below this |latitude| a segment stores latitude and longitude directly.
+const GEOGRAPHIC_LAT: f64 = 89.0 * std::f64::consts::PI / 180.0;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
     t0: f64,
     t1: f64,
-    /// Coefficients evaluated: the longest significant series of the segment.
-    len: usize,
-    series: Vec<Series>,
+    /// Latitude and longitude are series of their own here (cheaper than from the n-vector).
+    geographic: bool,
+    /// `coeffs[k][i]`: coefficient k of output i, degree-major so that all outputs are summed
+    /// in one vectorized Clenshaw pass; as many degrees as the longest significant series.
+    coeffs: Vec<[f64; out::COUNT]>,
+}
+
+impl Segment {
+    /// All outputs at `tau` ∈ [−1, 1] (Clenshaw's recurrence, for every series at once).
+    #[inline]
+    fn eval(&self, tau: f64) -> [f64; out::COUNT] {
+        let mut b1 = [0.0; out::COUNT];
+        let mut b2 = [0.0; out::COUNT];
+        let two_tau = 2.0 * tau;
+        for c in self.coeffs[1..].iter().rev() {
+            for i in 0..out::COUNT {
+                let b0 = c[i] + two_tau * b1[i] - b2[i];
+                b2[i] = b1[i];
+                b1[i] = b0;
+            }
+        }
+        let c0 = &self.coeffs[0];
+        std::array::from_fn(|i| c0[i] + tau * b1[i] - b2[i])
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -107,13 +132,18 @@ impl Trajectory {
         self.cursor = i;
         let s = &segs[i];
         let tau = (2.0 * (t - s.t0) / (s.t1 - s.t0) - 1.0).clamp(-1.0, 1.0);
-        let e = |k: usize| s.series[k].eval_len(tau, s.len);
-        let e3 = |k: usize| [e(k), e(k + 1), e(k + 2)];
+        let v = s.eval(tau);
+        let e3 = |k: usize| [v[k], v[k + 1], v[k + 2]];
         let n = e3(out::N_E);
+        let (lat, lon) = if s.geographic {
+            (n[0], wrap_pi(n[1]))
+        } else {
+            (n[2].atan2(n[0].hypot(n[1])), n[1].atan2(n[0]))
+        };
         Sample {
-            lat: n[2].atan2(n[0].hypot(n[1])),
-            lon: n[1].atan2(n[0]),
-            alt: e(out::H),
+            lat,
+            lon,
+            alt: v[out::H],
             v_n: e3(out::V_N),
             euler: {
                 let [r, p, y] = e3(out::EULER);
@@ -123,10 +153,10 @@ impl Trajectory {
             w_b: e3(out::W_B),
             dtheta: e3(out::DTHETA),
             dvel: e3(out::DVEL),
-            lat_rate: e(out::LAT_RATE),
-            lon_rate: e(out::LON_RATE),
+            lat_rate: v[out::LAT_RATE],
+            lon_rate: v[out::LON_RATE],
             w_in_n: e3(out::W_IN_N),
-            gravity: e(out::GRAVITY),
+            gravity: v[out::GRAVITY],
         }
     }
 }
@@ -450,8 +480,22 @@ impl Builder {
             g_mag[j] = gravity_magnitude(self.gravity, lat, h);
         }
 
+        // Away from the poles latitude and (unwrapped) longitude are as smooth as the n-vector.
+        let geographic = llh.iter().all(|p| p.0.abs() < GEOGRAPHIC_LAT);
         let mut series = Vec::with_capacity(out::COUNT);
-        series.extend(n_series);
+        if geographic {
+            let mut lon = [0.0; NP];
+            let mut prev = llh[NP - 1].1;
+            for j in (0..NP).rev() {
+                lon[j] = prev + wrap_pi(llh[j].1 - prev);
+                prev = lon[j];
+            }
+            series.push(self.fit(|j| llh[j].0));
+            series.push(self.fit(|j| lon[j]));
+            series.push(Series([0.0; cheb::LEN]));
+        } else {
+            series.extend(n_series);
+        }
         series.push(self.fit(|j| nv.h[j]));
         series.extend(vn_series);
         series.extend((0..3).map(|k| self.fit(|j| euler[j][k])));
@@ -490,18 +534,20 @@ impl Builder {
                 state.t + tau0 + (self.nodes[j] + 1.0) * half
             ));
         }
-        let len_used = series
+        // Coefficients below 1e-16 of a series' size are rounding noise.
+        let degrees = series
             .iter()
-            .map(|s| s.significant_len(1e-17))
+            .map(|s| s.significant_len(1e-16))
             .max()
             .unwrap_or(1);
-
         let t0 = state.t + tau0;
         self.segments.push(Segment {
             t0,
             t1: t0 + len,
-            len: len_used,
-            series,
+            geographic,
+            coeffs: (0..degrees)
+                .map(|k| std::array::from_fn(|i| series[i].0[k]))
+                .collect(),
         });
         state.n = nv.n[0];
         state.h = nv.h[0];

@@ -31,6 +31,9 @@ impl Llh {
 
 /// Wraps an angle into (−π, π].
 pub fn wrap_pi(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
     let mut a = angle % (2.0 * PI); // in (−2π, 2π)
     if a > PI {
         a -= 2.0 * PI;

@@ -151,25 +151,32 @@ impl Fmu {
     }
 }
 
-/// `target/<profile>/libdecay.so`, next to the test binary's `deps/` folder.
-pub fn decay_library_path() -> PathBuf {
+/// `target/<profile>/lib<identifier>.so`, next to the test binary's `deps/` folder; the newest
+/// when cargo left copies in both (a crate built on its own and as a dependency).
+pub fn library_path(identifier: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("the test binary's path");
     let name = format!(
-        "{}decay{}",
+        "{}{identifier}{}",
         std::env::consts::DLL_PREFIX,
         std::env::consts::DLL_SUFFIX
     );
     exe.ancestors()
         .skip(1)
         .take(2)
-        .map(|dir| dir.join(&name))
-        .find(|p| p.is_file())
+        .flat_map(|dir| [dir.join(&name), dir.join("deps").join(&name)])
+        .filter_map(|p| Some((std::fs::metadata(&p).ok()?.modified().ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
         .unwrap_or_else(|| {
             panic!(
-                "{name} not found next to {}; is fmu-decay a dependency of schuler-tests?",
+                "{name} not found next to {}; is its crate a dependency of schuler-tests?",
                 exe.display()
             )
         })
+}
+
+pub fn decay_library_path() -> PathBuf {
+    library_path("decay")
 }
 
 /// The test FMU `decay`, loaded once per test process.

@@ -10,7 +10,7 @@ pub mod harness;
 pub mod logger;
 pub mod xml;
 
-pub use fmu::{Api, FMI2_FUNCTIONS, Fmu, decay, decay_library_path};
+pub use fmu::{Api, FMI2_FUNCTIONS, Fmu, decay, decay_library_path, library_path};
 pub use harness::{
     DISCARD, ERROR, Env, FATAL, FmuState, Instance, OK, Options, WARNING, status_name, unique_name,
     vr,

@@ -1,0 +1,75 @@
+//! Steps per second of the truth FMU through its C ABI: one hour at 100 Hz (360 000 doSteps
+//! of 0.01 s), as a master drives it, with and without reading all its outputs each step.
+//! Target: at least 5 million doSteps per second on one core.
+//!
+//! `cargo bench -p schuler-tests --bench truth_steps`
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use schuler_tests::{Fmu, Instance, library_path};
+
+const STEPS: usize = 360_000;
+const H: f64 = 0.01;
+
+fn run(fmu: &Arc<Fmu>, outputs: &[u32]) -> (f64, f64) {
+    let inst = Instance::quiet(fmu, "bench");
+    let built = Instant::now();
+    inst.init();
+    let init = built.elapsed().as_secs_f64();
+    let mut values = vec![0.0; outputs.len()];
+    let start = Instant::now();
+    for i in 0..STEPS {
+        let t = i as f64 * H;
+        // SAFETY: `inst.c` is a live instance of `fmu`, initialized above; `values` holds one
+        // slot per value reference.
+        unsafe {
+            let s = (fmu.api.fmi2DoStep)(inst.c, t, H, 1);
+            assert_eq!(s, 0, "fmi2DoStep at {t}");
+            if !outputs.is_empty() {
+                let s = (fmu.api.fmi2GetReal)(
+                    inst.c,
+                    outputs.as_ptr(),
+                    outputs.len(),
+                    values.as_mut_ptr(),
+                );
+                assert_eq!(s, 0, "fmi2GetReal at {t}");
+            }
+        }
+    }
+    let secs = start.elapsed().as_secs_f64();
+    std::hint::black_box(&values);
+    (STEPS as f64 / secs, init)
+}
+
+fn main() {
+    let fmu = Arc::new(Fmu::load(&library_path("truth")).expect("load libtruth"));
+    let outputs: Vec<u32> = schuler_tests::xml::scalar_variables(&fmu.xml)
+        .into_iter()
+        .filter(|v| v.causality == "output")
+        .map(|v| v.value_reference)
+        .collect();
+    let best = |o: &[u32]| {
+        (0..5)
+            .map(|_| run(&fmu, o))
+            .fold((0.0f64, f64::MAX), |(r, i), (r2, i2)| {
+                (r.max(r2), i.min(i2))
+            })
+    };
+    let (rate, init) = best(&[]);
+    println!("truth: {STEPS} doSteps of {H} s, London-Amsterdam, best of 5");
+    println!(
+        "  initialization (mission flown once): {:.2} ms",
+        init * 1e3
+    );
+    println!(
+        "  doStep only:                {:>6.2} M steps/s (target >= 5)",
+        rate / 1e6
+    );
+    let (rate, _) = best(&outputs);
+    println!(
+        "  doStep + GetReal of {} outputs: {:>6.2} M steps/s",
+        outputs.len(),
+        rate / 1e6
+    );
+}
