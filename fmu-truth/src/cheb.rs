@@ -40,9 +40,9 @@ impl Fitter {
         let mut c = [0.0; LEN];
         for (k, ck) in c.iter_mut().take(N + 1).enumerate() {
             let mut s = 0.0;
-            for j in 0..=N {
+            for (j, v) in values.iter().enumerate() {
                 let w = if j == 0 || j == N { 0.5 } else { 1.0 };
-                s += w * values[j] * self.cos[k][j];
+                s += w * v * self.cos[k][j];
             }
             let w = if k == 0 || k == N { 0.5 } else { 1.0 };
             *ck = w * 2.0 / N as f64 * s;

@@ -162,7 +162,7 @@ pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
     }
     if name == "custom" {
         let duration = values.real(DURATION);
-        if !(duration > 0.0) {
+        if duration.is_nan() || duration <= 0.0 {
             return Err(format!(
                 "parameter \"duration\" = {duration} s: must be > 0 (valid range (0, 1e7] s)"
             ));

@@ -349,13 +349,13 @@ impl RawLeg {
 /// The ranges the FMU's parameters declare, checked for missions from files as well.
 pub fn check_start(s: &Start) -> Result<(), String> {
     use std::f64::consts::{FRAC_PI_2, PI};
-    if !(s.lat.abs() <= FRAC_PI_2) {
+    if s.lat.is_nan() || s.lat.abs() > FRAC_PI_2 {
         return Err(format!(
             "start latitude {} rad is outside [-π/2, π/2]",
             s.lat
         ));
     }
-    if !(s.lon.abs() <= PI) {
+    if s.lon.is_nan() || s.lon.abs() > PI {
         return Err(format!("start longitude {} rad is outside [-π, π]", s.lon));
     }
     check_alt("start altitude", s.alt)?;

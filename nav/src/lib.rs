@@ -79,6 +79,7 @@ pub mod gravity;
 pub mod position;
 pub mod radii;
 pub mod rates;
+pub mod strapdown;
 pub mod wgs84;
 
 /// The linear-algebra crate used in the public API (`Vector3`, `Matrix3`,

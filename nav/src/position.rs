@@ -107,6 +107,11 @@ impl Position {
         }
     }
 
+    /// Replaces the height, e.g. for an aiding correction.
+    pub fn set_h(&mut self, h: f64) {
+        self.h = h;
+    }
+
     /// `C_w^e` (wander frame → ECEF), `x_e = c_ew · x_w`.
     pub fn c_ew(&self) -> &Matrix3<f64> {
         &self.c_ew

@@ -5,6 +5,7 @@
 //! [`logger`] records what the FMU sends to the importer's logger callback, and [`harness`]
 //! wraps an instance in a small safe-ish API whose failures print the instance's log lines.
 
+pub mod coupled;
 pub mod fmu;
 pub mod harness;
 pub mod logger;

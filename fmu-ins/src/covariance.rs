@@ -1,0 +1,169 @@
+//! Error prediction: the seed's error dynamics (eqs. 23–28) as a linear error-state model in
+//! the ψ-angle form (Benson 1975; Titterton & Weston §12.3), propagated as a covariance along
+//! the INS solution.
+//!
+//! States (NED): position error δr (m), velocity error δv (m/s), attitude error ψ (rad, the
+//! INS frame's rotation from the true one, `C_nb,ins = (I − [ψ×]) C_nb`), accelerometer and
+//! gyro turn-on biases (body), their Gauss–Markov parts, and, with baro aiding, the loop's
+//! vertical-acceleration estimate and the baro bias:
+//! - δṙ = −ω_en × δr + δv
+//! - δv̇ = [f_n ×] ψ − (2ω_ie + ω_en) × δv + δg + C_nb (b_a + m_a),
+//!   δg = (−g/R δr_N, −g/R δr_E, +2g/R δr_D)
+//! - ψ̇ = −(ω_ie + ω_en) × ψ − C_nb (b_g + m_g)
+//! - ṁ = −m/τ + w (Gauss–Markov); biases and baro bias constant.
+//!
+//! Scale-factor and misalignment errors are folded into the turn-on bias as the equivalent
+//! bias `(S + M) f_b` at the start, which holds while the specific force keeps its direction in
+//! the body (level, unaccelerated flight). Deterministic errors enter the initial covariance as
+//! `x xᵀ`, so that for one deterministic source the predicted σ is the predicted |error|.
+
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::vertical::Gains;
+
+pub const N: usize = 23;
+pub type Mat = SMatrix<f64, N, N>;
+pub type Vect = SVector<f64, N>;
+
+pub const POS: usize = 0;
+pub const VEL: usize = 3;
+pub const ATT: usize = 6;
+pub const BA: usize = 9;
+pub const BG: usize = 12;
+pub const MA: usize = 15;
+pub const MG: usize = 18;
+pub const A_HAT: usize = 21;
+pub const BARO: usize = 22;
+
+/// Noise and correlation parameters of the propagation.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Noise {
+    pub vrw: f64,
+    pub arw: f64,
+    pub accel_markov: (f64, f64),
+    pub gyro_markov: (f64, f64),
+    /// Baro noise σ (m) per sample (one sample per INS step).
+    pub baro: f64,
+}
+
+/// Where the error model is linearized.
+#[derive(Debug, Clone, Copy)]
+pub struct Operating {
+    pub lat: f64,
+    pub h: f64,
+    pub v_n: Vector3<f64>,
+    pub f_n: Vector3<f64>,
+    pub c_nb: Matrix3<f64>,
+    pub g: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Covariance {
+    p: Mat,
+    noise: Noise,
+    baro: Option<Gains>,
+}
+
+fn put(m: &mut Mat, r: usize, c: usize, block: &Matrix3<f64>) {
+    m.fixed_view_mut::<3, 3>(r, c).copy_from(block);
+}
+
+fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+impl Covariance {
+    /// `sigma` holds the 1σ of each state (independent), `fixed` the deterministic errors.
+    pub fn new(sigma: &Vect, fixed: &Vect, noise: Noise, baro: Option<Gains>) -> Covariance {
+        let p = Mat::from_diagonal(&sigma.component_mul(sigma)) + fixed * fixed.transpose();
+        Covariance { p, noise, baro }
+    }
+
+    /// The continuous-time system matrix at an operating point.
+    pub fn system(&self, op: &Operating) -> Mat {
+        let (r_n, r_e) = schuler_nav::radii::radii(op.lat);
+        let r = (r_n * r_e).sqrt() + op.h;
+        let w_ie = schuler_nav::rates::earth_rate_n(op.lat);
+        let w_en = schuler_nav::rates::transport_rate_n(op.lat, op.h, &op.v_n);
+        let mut f = Mat::zeros();
+        put(&mut f, POS, POS, &-skew(&w_en));
+        put(&mut f, POS, VEL, &Matrix3::identity());
+        put(&mut f, VEL, ATT, &skew(&op.f_n));
+        put(&mut f, VEL, VEL, &-skew(&(2.0 * w_ie + w_en)));
+        f[(VEL, POS)] = -op.g / r;
+        f[(VEL + 1, POS + 1)] = -op.g / r;
+        f[(VEL + 2, POS + 2)] = 2.0 * op.g / r;
+        put(&mut f, VEL, BA, &op.c_nb);
+        put(&mut f, VEL, MA, &op.c_nb);
+        put(&mut f, ATT, ATT, &-skew(&(w_ie + w_en)));
+        put(&mut f, ATT, BG, &-op.c_nb);
+        put(&mut f, ATT, MG, &-op.c_nb);
+        for (base, (_, tau)) in [(MA, self.noise.accel_markov), (MG, self.noise.gyro_markov)] {
+            if tau > 0.0 {
+                for k in 0..3 {
+                    f[(base + k, base + k)] = -1.0 / tau;
+                }
+            }
+        }
+        if let Some(k) = self.baro {
+            // e = δh − β = −δr_D − β; the loop feeds it back into h, v_D and â.
+            let (k1, k2, k3) = (k.k1, k.k2, k.k3);
+            f[(POS + 2, POS + 2)] -= k1;
+            f[(POS + 2, BARO)] -= k1;
+            f[(VEL + 2, POS + 2)] -= k2;
+            f[(VEL + 2, BARO)] -= k2;
+            f[(VEL + 2, A_HAT)] += 1.0;
+            f[(A_HAT, POS + 2)] -= k3;
+            f[(A_HAT, BARO)] -= k3;
+        }
+        f
+    }
+
+    /// Adds independent attitude spreads, given as the NED rotation of each Euler σ.
+    pub fn add_attitude(&mut self, spread: &Matrix3<f64>) {
+        let mut block = self.p.fixed_view_mut::<3, 3>(ATT, ATT);
+        block += spread * spread.transpose();
+    }
+
+    fn process_noise(&self, sample_dt: f64) -> Mat {
+        let mut q = Mat::zeros();
+        let n = self.noise;
+        for k in 0..3 {
+            q[(VEL + k, VEL + k)] = n.vrw * n.vrw;
+            q[(ATT + k, ATT + k)] = n.arw * n.arw;
+            for (base, (s, tau)) in [(MA, n.accel_markov), (MG, n.gyro_markov)] {
+                if tau > 0.0 {
+                    q[(base + k, base + k)] = 2.0 * s * s / tau;
+                }
+            }
+        }
+        if let Some(k) = self.baro {
+            // White baro noise of σ per sample of length dt: density σ² dt on e.
+            let (sigma, dt) = (n.baro, sample_dt);
+            let g = [(POS + 2, k.k1), (VEL + 2, k.k2), (A_HAT, k.k3)];
+            for &(i, gi) in &g {
+                for &(j, gj) in &g {
+                    q[(i, j)] += gi * gj * sigma * sigma * dt;
+                }
+            }
+        }
+        q
+    }
+
+    /// Propagates over `dt`: Φ = I + FΔt + (FΔt)²/2, Q_d = (Φ Q Φᵀ + Q) Δt / 2; the INS
+    /// steps (and baro samples) are `sample_dt` long.
+    pub fn propagate(&mut self, op: &Operating, dt: f64, sample_dt: f64) {
+        let fd = self.system(op) * dt;
+        let phi = Mat::identity() + fd + 0.5 * fd * fd;
+        let q = self.process_noise(sample_dt);
+        let qd = 0.5 * (phi * q * phi.transpose() + q) * dt;
+        self.p = phi * self.p * phi.transpose() + qd;
+        self.p = 0.5 * (self.p + self.p.transpose());
+    }
+
+    /// 1σ of the north, east and down position errors (m).
+    pub fn sigma_position(&self) -> [f64; 3] {
+        std::array::from_fn(|k| self.p[(POS + k, POS + k)].max(0.0).sqrt())
+    }
+}

@@ -1,0 +1,211 @@
+//! The truth FMU driving the INS FMU through their C ABIs, stepped as a Gauss–Seidel master
+//! does: the truth first, then the INS reads the truth's new outputs.
+
+use std::collections::HashMap;
+use std::sync::{Arc, OnceLock};
+
+use crate::fmu::{Fmu, library_path};
+use crate::harness::Instance;
+
+/// A loaded FMU and its value references by name.
+pub struct Model {
+    pub fmu: Arc<Fmu>,
+    pub vrs: HashMap<String, u32>,
+}
+
+impl Model {
+    fn load(identifier: &str) -> Model {
+        let fmu = Arc::new(Fmu::load(&library_path(identifier)).unwrap_or_else(|e| panic!("{e}")));
+        let vrs = crate::xml::scalar_variables(&fmu.xml)
+            .into_iter()
+            .map(|v| (v.name, v.value_reference))
+            .collect();
+        Model { fmu, vrs }
+    }
+
+    #[track_caller]
+    pub fn vr(&self, name: &str) -> u32 {
+        *self
+            .vrs
+            .get(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+}
+
+pub fn truth() -> &'static Model {
+    static M: OnceLock<Model> = OnceLock::new();
+    M.get_or_init(|| Model::load("truth"))
+}
+
+pub fn ins() -> &'static Model {
+    static M: OnceLock<Model> = OnceLock::new();
+    M.get_or_init(|| Model::load("ins"))
+}
+
+pub const INCREMENTS: [&str; 6] = [
+    "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z",
+];
+pub const RATES: [&str; 6] = ["f_x", "f_y", "f_z", "w_x", "w_y", "w_z"];
+pub const STATE: [&str; 9] = [
+    "lat", "lon", "alt", "v_north", "v_east", "v_down", "roll", "pitch", "yaw",
+];
+pub const STATE0: [&str; 9] = [
+    "lat0", "lon0", "alt0", "v_north0", "v_east0", "v_down0", "roll0", "pitch0", "yaw0",
+];
+
+/// A parameter value for [`Coupled::new`].
+#[derive(Debug, Clone, Copy)]
+pub enum P<'a> {
+    R(&'a str, f64),
+    S(&'a str, &'a str),
+    B(&'a str, bool),
+    I(&'a str, i32),
+}
+
+fn apply(inst: &Instance, m: &Model, params: &[P]) {
+    for p in params {
+        match *p {
+            P::R(n, v) => inst.set_real_ok(m.vr(n), v),
+            P::S(n, v) => inst.set_string_ok(m.vr(n), v),
+            P::B(n, v) => inst.set_boolean_ok(m.vr(n), v),
+            P::I(n, v) => inst.set_integer_ok(m.vr(n), v),
+        }
+    }
+}
+
+pub struct Coupled {
+    pub truth: Instance,
+    pub ins: Instance,
+    from: Vec<u32>,
+    to: Vec<u32>,
+    buffer: Vec<f64>,
+    pub t: f64,
+}
+
+impl Coupled {
+    /// Both FMUs initialized, the INS aligned to the truth's initial state.
+    pub fn new(truth_params: &[P], ins_params: &[P]) -> Coupled {
+        let (tm, im) = (truth(), ins());
+        let truth = Instance::quiet(&tm.fmu, "truth");
+        let ins = Instance::quiet(&im.fmu, "ins");
+        apply(&truth, tm, truth_params);
+        apply(&ins, im, ins_params);
+        truth.init();
+        ins.enter_init_at(0.0);
+        for (o, p) in STATE.iter().zip(STATE0) {
+            ins.set_real_ok(im.vr(p), truth.real(tm.vr(o)));
+        }
+        let rates = ins_params
+            .iter()
+            .any(|p| matches!(p, P::S("imu_input", "rates")));
+        let names = if rates { RATES } else { INCREMENTS };
+        let mut from: Vec<u32> = names.iter().map(|n| tm.vr(n)).collect();
+        let mut to: Vec<u32> = names.iter().map(|n| im.vr(n)).collect();
+        from.push(tm.vr("alt"));
+        to.push(im.vr("alt_ref"));
+        let mut c = Coupled {
+            truth,
+            ins,
+            buffer: vec![0.0; from.len()],
+            from,
+            to,
+            t: 0.0,
+        };
+        c.transfer();
+        c.ins.ok(
+            c.ins.exit_initialization_mode(),
+            "INS fmi2ExitInitializationMode",
+        );
+        c
+    }
+
+    fn transfer(&mut self) {
+        let (api_t, api_i) = (&self.truth.fmu.api, &self.ins.fmu.api);
+        // SAFETY: both instances are live; the arrays hold `from.len()` elements each.
+        unsafe {
+            let s = (api_t.fmi2GetReal)(
+                self.truth.c,
+                self.from.as_ptr(),
+                self.from.len(),
+                self.buffer.as_mut_ptr(),
+            );
+            assert_eq!(s, 0, "truth fmi2GetReal at t = {}", self.t);
+            let s = (api_i.fmi2SetReal)(
+                self.ins.c,
+                self.to.as_ptr(),
+                self.to.len(),
+                self.buffer.as_ptr(),
+            );
+            assert_eq!(s, 0, "ins fmi2SetReal at t = {}", self.t);
+        }
+    }
+
+    /// Steps to `until` at `h`, with times t0 + i·h.
+    pub fn run(&mut self, until: f64, h: f64) {
+        let n = ((until - self.t) / h).round() as usize;
+        let t0 = self.t;
+        for i in 0..n {
+            let t = t0 + i as f64 * h;
+            // SAFETY: live instances of their libraries.
+            unsafe {
+                let s = (self.truth.fmu.api.fmi2DoStep)(self.truth.c, t, h, 1);
+                assert_eq!(s, 0, "truth fmi2DoStep at {t}: {:?}", self.truth.logs());
+            }
+            self.t = t;
+            self.transfer();
+            // SAFETY: as above.
+            unsafe {
+                let s = (self.ins.fmu.api.fmi2DoStep)(self.ins.c, t, h, 1);
+                assert_eq!(s, 0, "ins fmi2DoStep at {t}: {:?}", self.ins.logs());
+            }
+        }
+        self.t = t0 + n as f64 * h;
+    }
+
+    pub fn truth_real(&self, name: &str) -> f64 {
+        self.truth.real(truth().vr(name))
+    }
+
+    pub fn ins_real(&self, name: &str) -> f64 {
+        self.ins.real(ins().vr(name))
+    }
+
+    /// North, east, down position error of the INS, m.
+    pub fn error_ned(&self) -> [f64; 3] {
+        let (lt, ln, ht) = (
+            self.truth_real("lat"),
+            self.truth_real("lon"),
+            self.truth_real("alt"),
+        );
+        let (li, lni, hi) = (
+            self.ins_real("lat"),
+            self.ins_real("lon"),
+            self.ins_real("alt"),
+        );
+        // WGS-84 radii, typed here so the comparison does not lean on the FMUs' own code.
+        let (a, e2) = (6_378_137.0, 0.006_694_379_990_141_317);
+        let w = 1.0 - e2 * lt.sin().powi(2);
+        let r_e = a / w.sqrt();
+        let r_n = r_e * (1.0 - e2) / w;
+        let mut dlon = lni - ln;
+        if dlon > std::f64::consts::PI {
+            dlon -= 2.0 * std::f64::consts::PI;
+        } else if dlon < -std::f64::consts::PI {
+            dlon += 2.0 * std::f64::consts::PI;
+        }
+        [
+            (li - lt) * (r_n + ht),
+            dlon * (r_e + ht) * lt.cos(),
+            -(hi - ht),
+        ]
+    }
+
+    /// INS minus truth roll, pitch and yaw, rad (wrapped).
+    pub fn attitude_error(&self) -> [f64; 3] {
+        let n = ["roll", "pitch", "yaw"];
+        std::array::from_fn(|k| {
+            let d = self.ins_real(n[k]) - self.truth_real(n[k]);
+            d.sin().atan2(d.cos())
+        })
+    }
+}
