@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::state::{self, Mask, State};
 use crate::values::Values;
-use crate::var::{Kind, Var};
+use crate::var::{Kind, Var, VarType};
 use crate::{Context, Model};
 
 /// Why a call failed; the message goes to the logger, the status back to the caller.
@@ -52,6 +52,8 @@ pub struct Snapshot<M> {
     pub(crate) model: Option<M>,
     /// A parameter changed since `model` was built.
     pub(crate) dirty: bool,
+    /// The model stepped since its outputs were last refreshed.
+    pub(crate) stale_outputs: bool,
 }
 
 impl<M: Model> Snapshot<M> {
@@ -64,6 +66,7 @@ impl<M: Model> Snapshot<M> {
             values: Values::from_table(M::VARIABLES),
             model: None,
             dirty: true,
+            stale_outputs: false,
         }
     }
 }
@@ -237,7 +240,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn var(&self, function: &str, vr: u32, type_name: &str) -> Result<&'static Var> {
+    fn var(&self, function: &str, vr: u32, ty: VarType) -> Result<&'static Var> {
         let table = M::VARIABLES;
         let var = table.get(vr as usize).ok_or_else(|| {
             Failure::error(format!(
@@ -245,22 +248,23 @@ impl<M: Model> Instance<M> {
                 table.len()
             ))
         })?;
-        if var.kind.type_name() != type_name {
+        if var.kind.var_type() != ty {
             return Err(Failure::error(format!(
-                "{function}: variable \"{}\" (vr {vr}) is of type {}, not {type_name}",
+                "{function}: variable \"{}\" (vr {vr}) is of type {}, not {}",
                 var.name,
-                var.kind.type_name()
+                var.kind.type_name(),
+                ty.name()
             )));
         }
         Ok(var)
     }
 
     /// Outputs read during initialization are computed from the parameters set so far.
-    fn prepare_get(&mut self, function: &str, vrs: &[u32], type_name: &str) -> Result<()> {
+    fn prepare_get(&mut self, function: &str, vrs: &[u32], ty: VarType) -> Result<()> {
         self.check(function, state::get_values())?;
         let mut needs_model = false;
         for &vr in vrs {
-            let var = self.var(function, vr, type_name)?;
+            let var = self.var(function, vr, ty)?;
             needs_model |= matches!(
                 var.causality,
                 Causality::Output | Causality::CalculatedParameter | Causality::Local
@@ -269,38 +273,41 @@ impl<M: Model> Instance<M> {
         if needs_model && self.core.state == State::InitializationMode {
             self.ensure_model()?;
         }
+        if needs_model && self.core.stale_outputs {
+            self.refresh();
+        }
         Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
-        self.prepare_get("fmi2GetReal", vrs, "Real")?;
+        self.prepare_get("fmi2GetReal", vrs, VarType::Real)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.core.values.real(vr);
         }
         Ok(())
     }
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
-        self.prepare_get("fmi2GetInteger", vrs, "Integer")?;
+        self.prepare_get("fmi2GetInteger", vrs, VarType::Integer)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.core.values.integer(vr);
         }
         Ok(())
     }
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<()> {
-        self.prepare_get("fmi2GetBoolean", vrs, "Boolean")?;
+        self.prepare_get("fmi2GetBoolean", vrs, VarType::Boolean)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.core.values.boolean(vr);
         }
         Ok(())
     }
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<&str>> {
-        self.prepare_get("fmi2GetString", vrs, "String")?;
+        self.prepare_get("fmi2GetString", vrs, VarType::String)?;
         Ok(vrs.iter().map(|&vr| self.core.values.string(vr)).collect())
     }
 
     /// Checks that `vr` may be written now; the value checks come from the caller.
-    fn settable(&self, function: &str, vr: u32, type_name: &str) -> Result<&'static Var> {
-        let var = self.var(function, vr, type_name)?;
+    fn settable(&self, function: &str, vr: u32, ty: VarType) -> Result<&'static Var> {
+        let var = self.var(function, vr, ty)?;
         let ok = match self.core.state {
             State::Instantiated | State::InitializationMode => var.settable_before_init(),
             State::StepComplete => var.settable_after_init(),
@@ -320,7 +327,7 @@ impl<M: Model> Instance<M> {
     fn set_all<T: Copy>(
         &mut self,
         function: &str,
-        type_name: &str,
+        ty: VarType,
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Var, T) -> std::result::Result<(), String>,
@@ -328,7 +335,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<()> {
         self.check(function, state::set_values())?;
         for (&vr, &v) in vrs.iter().zip(values) {
-            let var = self.settable(function, vr, type_name)?;
+            let var = self.settable(function, vr, ty)?;
             check(var, v).map_err(|e| {
                 Failure::error(format!("{function}: variable \"{}\": {e}", var.name))
             })?;
@@ -345,7 +352,7 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         self.set_all(
             "fmi2SetReal",
-            "Real",
+            VarType::Real,
             vrs,
             values,
             check_real,
@@ -355,7 +362,7 @@ impl<M: Model> Instance<M> {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
         self.set_all(
             "fmi2SetInteger",
-            "Integer",
+            VarType::Integer,
             vrs,
             values,
             check_integer,
@@ -365,7 +372,7 @@ impl<M: Model> Instance<M> {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<()> {
         self.set_all(
             "fmi2SetBoolean",
-            "Boolean",
+            VarType::Boolean,
             vrs,
             values,
             |_, _| Ok(()),
@@ -375,7 +382,7 @@ impl<M: Model> Instance<M> {
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {
         self.set_all(
             "fmi2SetString",
-            "String",
+            VarType::String,
             vrs,
             values,
             |_, _| Ok(()),
@@ -404,6 +411,7 @@ impl<M: Model> Instance<M> {
         match model.do_step(&mut self.core.values, t, h) {
             Ok(()) => {
                 self.core.time = t + h;
+                self.core.stale_outputs = true;
                 Ok(())
             }
             Err(e) => {
@@ -411,6 +419,13 @@ impl<M: Model> Instance<M> {
                 Err(Failure::error(format!("fmi2DoStep at t = {t}: {e}")))
             }
         }
+    }
+
+    fn refresh(&mut self) {
+        if let Some(model) = &self.core.model {
+            model.refresh_outputs(&mut self.core.values);
+        }
+        self.core.stale_outputs = false;
     }
 
     pub fn snapshot(&self) -> Result<Snapshot<M>> {

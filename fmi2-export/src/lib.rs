@@ -24,7 +24,7 @@ pub use model_description::{Causality, Initial, Variability};
 pub use resource::resource_path;
 pub use serialize::{deserialize, serialize};
 pub use values::Values;
-pub use var::{Kind, Var, vr_of};
+pub use var::{Kind, Var, VarType, vr_of};
 
 /// What a model may know about its instance when it builds itself.
 #[derive(Debug, Clone, Copy)]
@@ -62,8 +62,14 @@ pub trait Model: Sized + Clone + serde::Serialize + serde::de::DeserializeOwned 
     /// initial outputs. An `Err` names the offending parameter and its valid range.
     fn initialize(ctx: &Context, values: &mut Values) -> Result<Self, String>;
 
-    /// Advances from `t` to `t + h`: reads the inputs from `values`, writes the outputs.
+    /// Advances from `t` to `t + h`: reads the inputs from `values` and writes the outputs, or
+    /// leaves the costly ones to [`Model::refresh_outputs`].
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), String>;
+
+    /// Writes outputs computed only when read: called after a step, before the first
+    /// `fmi2GetXXX` of an output, so a master that reads a model's outputs only at its output
+    /// interval does not pay for them at every step.
+    fn refresh_outputs(&self, _values: &mut Values) {}
 }
 
 /// Exports every FMI 2.0 function for `$model` from the cdylib this is expanded in.

@@ -26,14 +26,38 @@ pub enum Kind {
     },
 }
 
-impl Kind {
-    pub const fn type_name(&self) -> &'static str {
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    pub const fn name(self) -> &'static str {
         match self {
-            Kind::Real { .. } => "Real",
-            Kind::Integer { .. } => "Integer",
-            Kind::Boolean { .. } => "Boolean",
-            Kind::String { .. } => "String",
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
         }
+    }
+}
+
+impl Kind {
+    pub const fn var_type(&self) -> VarType {
+        match self {
+            Kind::Real { .. } => VarType::Real,
+            Kind::Integer { .. } => VarType::Integer,
+            Kind::Boolean { .. } => VarType::Boolean,
+            Kind::String { .. } => VarType::String,
+        }
+    }
+
+    pub const fn type_name(&self) -> &'static str {
+        self.var_type().name()
     }
 }
 

@@ -151,11 +151,13 @@ impl Covariance {
         q
     }
 
-    /// Propagates over `dt`: Φ = I + FΔt + (FΔt)²/2, Q_d = (Φ Q Φᵀ + Q) Δt / 2; the INS
-    /// steps (and baro samples) are `sample_dt` long.
+    /// Propagates over `dt`: Φ = I + A + A²/2 + A³/6 with A = FΔt (the dynamics are slow:
+    /// ω_s Δt ≈ 0.012 and Δt/τ_baro = 0.1 at the default 10 s, so the next term is ~1e-6),
+    /// Q_d = (Φ Q Φᵀ + Q) Δt / 2; the INS steps (and baro samples) are `sample_dt` long.
     pub fn propagate(&mut self, op: &Operating, dt: f64, sample_dt: f64) {
         let fd = self.system(op) * dt;
-        let phi = Mat::identity() + fd + 0.5 * fd * fd;
+        let fd2 = fd * fd;
+        let phi = Mat::identity() + fd + 0.5 * fd2 + fd2 * fd / 6.0;
         let q = self.process_noise(sample_dt);
         let qd = 0.5 * (phi * q * phi.transpose() + q) * dt;
         self.p = phi * self.p * phi.transpose() + qd;

@@ -162,6 +162,10 @@ pub struct Triad {
     pub bias: Vector3<f64>,
     pub markov: Vector3<f64>,
     spec: TriadSpec,
+    /// (dt, e^(−dt/τ), σ√(1 − e^(−2dt/τ))) of the last step.
+    markov_step: (f64, f64, f64),
+    /// No error at all: the measurement is the truth.
+    perfect: bool,
 }
 
 impl Triad {
@@ -178,17 +182,26 @@ impl Triad {
             }
         }
         let markov = Vector3::from_fn(|_, _| spec.instability * n());
+        let gain =
+            (Matrix3::identity() + Matrix3::from_diagonal(&scale)) * (Matrix3::identity() + m);
         Triad {
-            gain: (Matrix3::identity() + Matrix3::from_diagonal(&scale))
-                * (Matrix3::identity() + m),
+            perfect: gain == Matrix3::identity()
+                && bias == Vector3::zeros()
+                && spec.instability == 0.0
+                && spec.random_walk == 0.0,
+            gain,
             bias,
             markov,
             spec: *spec,
+            markov_step: (0.0, 0.0, 0.0),
         }
     }
 
     /// The measured increment over `dt`; advances the Gauss–Markov state.
     fn measure(&mut self, truth: &Vector3<f64>, dt: f64, rng: &mut Pcg64) -> Vector3<f64> {
+        if self.perfect {
+            return *truth;
+        }
         let mut out = self.gain * truth + (self.bias + self.markov) * dt;
         if self.spec.random_walk > 0.0 {
             let s = self.spec.random_walk * dt.sqrt();
@@ -198,8 +211,12 @@ impl Triad {
             }
         }
         if self.spec.instability > 0.0 && self.spec.tau > 0.0 {
-            let phi = (-dt / self.spec.tau).exp();
-            let s = self.spec.instability * (1.0 - phi * phi).sqrt();
+            // e^(−dt/τ) and its noise gain, recomputed only when the step changes.
+            if self.markov_step.0 != dt {
+                let phi = (-dt / self.spec.tau).exp();
+                self.markov_step = (dt, phi, self.spec.instability * (1.0 - phi * phi).sqrt());
+            }
+            let (_, phi, s) = self.markov_step;
             for k in 0..3 {
                 let x: f64 = StandardNormal.sample(rng);
                 self.markov[k] = phi * self.markov[k] + s * x;

@@ -97,7 +97,7 @@ const SETTINGS: [Var; 8] = [
     Var::param_bool("predict_errors", true).describe("Propagate the error covariance"),
     Var::param_bool("coning_correction", true)
         .describe("Coning and sculling corrections of the increments"),
-    nonneg(Var::param("covariance_interval", 1.0).unit("s"))
+    nonneg(Var::param("covariance_interval", 10.0).unit("s"))
         .describe("Interval of the covariance propagation"),
 ];
 
@@ -745,8 +745,11 @@ impl Model for Ins {
                 self.sigma = cov.sigma_position();
             }
         }
-        self.write(values);
         Ok(())
+    }
+
+    fn refresh_outputs(&self, values: &mut Values) {
+        self.write(values);
     }
 }
 

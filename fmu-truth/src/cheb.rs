@@ -118,6 +118,17 @@ impl Series {
         self
     }
 
+    /// The series without its trailing coefficients of magnitude ≤ `tol`.
+    pub fn truncated(mut self, tol: f64) -> Series {
+        for c in self.0.iter_mut().rev() {
+            if c.abs() > tol {
+                break;
+            }
+            *c = 0.0;
+        }
+        self
+    }
+
     /// Number of leading coefficients that matter: trailing ones below `tol` relative to the
     /// largest are dropped from evaluation.
     pub fn significant_len(&self, tol: f64) -> usize {

@@ -499,9 +499,18 @@ impl Builder {
         series.push(self.fit(|j| nv.h[j]));
         series.extend(vn_series);
         series.extend((0..3).map(|k| self.fit(|j| euler[j][k])));
-        series.extend((0..3).map(|k| self.fit(|j| f_b[j][k])));
-        let w_series: Vec<Series> = (0..3).map(|k| self.fit(|j| w_b[j][k])).collect();
-        let f_series: Vec<Series> = series[out::F_B..out::F_B + 3].to_vec();
+        // The rates come from derivatives of fits, which lifts rounding noise into the high
+        // coefficients (about 1e-13 of |f| and 1e-12 of |w|); cut it there, then integrate
+        // what is kept, so that the increments are the exact integrals of the reported rates.
+        let f_scale = f_b.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        let w_scale = w_b.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        let f_series: Vec<Series> = (0..3)
+            .map(|k| self.fit(|j| f_b[j][k]).truncated(1e-13 * f_scale))
+            .collect();
+        let w_series: Vec<Series> = (0..3)
+            .map(|k| self.fit(|j| w_b[j][k]).truncated(1e-11 * w_scale))
+            .collect();
+        series.extend(f_series.iter().copied());
         series.extend(w_series.iter().copied());
         let half = 0.5 * len;
         let dtheta: Vec<Series> = (0..3)
@@ -534,10 +543,16 @@ impl Builder {
                 state.t + tau0 + (self.nodes[j] + 1.0) * half
             ));
         }
-        // Coefficients below 1e-16 of a series' size are rounding noise.
+        // Coefficients below 1e-15 of a series' size are rounding noise.
+        for (i, s) in series.iter_mut().enumerate() {
+            if !(out::F_B..out::DVEL + 3).contains(&i) {
+                let scale = s.0.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+                *s = s.truncated(1e-15 * scale);
+            }
+        }
         let degrees = series
             .iter()
-            .map(|s| s.significant_len(1e-16))
+            .map(|s| s.significant_len(0.0))
             .max()
             .unwrap_or(1);
         let t0 = state.t + tau0;

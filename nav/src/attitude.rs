@@ -239,17 +239,15 @@ const SMALL_ANGLE: f64 = 1e-3;
 pub fn q_from_rotvec(rho: &Vector3<f64>) -> UnitQuaternion<f64> {
     let t2 = rho.norm_squared();
     let t = t2.sqrt();
-    let k = if t < SMALL_ANGLE {
-        0.5 - t2 / 48.0 + t2 * t2 / 3840.0
+    let (w, k) = if t < SMALL_ANGLE {
+        (
+            1.0 - t2 / 8.0 + t2 * t2 / 384.0,
+            0.5 - t2 / 48.0 + t2 * t2 / 3840.0,
+        )
     } else {
-        (0.5 * t).sin() / t
+        ((0.5 * t).cos(), (0.5 * t).sin() / t)
     };
-    UnitQuaternion::new_normalize(Quaternion::new(
-        (0.5 * t).cos(),
-        k * rho.x,
-        k * rho.y,
-        k * rho.z,
-    ))
+    UnitQuaternion::new_normalize(Quaternion::new(w, k * rho.x, k * rho.y, k * rho.z))
 }
 
 /// Rotation vector from a quaternion (logarithm map), angle in [0, π]:
@@ -618,7 +616,8 @@ mod tests {
             assert!((c[(1, 0)] - t.sin()).abs() <= 2e-19);
             assert!((c[(0, 1)] + t.sin()).abs() <= 2e-19);
             let q = q_from_rotvec(&Vector3::new(0.0, 0.0, t));
-            assert!((q.k - (0.5 * t).sin()).abs() <= 1e-19);
+            // A few ulp of 5e-4 after the normalization.
+            assert!((q.k - (0.5 * t).sin()).abs() <= 1e-18);
         }
         // Hand value: 90° about x maps y to z.
         let c = dcm_from_rotvec(&Vector3::new(FRAC_PI_2, 0.0, 0.0));

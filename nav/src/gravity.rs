@@ -128,17 +128,28 @@ pub fn seed_surface_gravity(lat: f64) -> f64 {
 /// * [`GravityModel::Seed`]: `g_D = g(0) / (1 + h/r)²` (seed eq. 1) with
 ///   `g(0)` from [`seed_surface_gravity`] (seed eq. 2) and `r = a`; `g_N = 0`.
 pub fn gravity_n(model: GravityModel, lat: f64, h: f64) -> Vector3<f64> {
+    let (s, c) = lat.sin_cos();
+    let (g_n, g_d) = gravity_from_sin_cos(model, s, c, h);
+    Vector3::new(g_n, 0.0, g_d)
+}
+
+/// `(g_N, g_D)` of [`gravity_n`] from `sin L` and `cos L`, for callers that carry position
+/// without latitude (the pole-safe [`crate::Position`]).
+pub fn gravity_from_sin_cos(model: GravityModel, sin_lat: f64, cos_lat: f64, h: f64) -> (f64, f64) {
+    let s2 = sin_lat * sin_lat;
+    let sin_2lat = 2.0 * sin_lat * cos_lat;
     match model {
         GravityModel::Wgs84 => {
-            let s2 = lat.sin().powi(2);
-            let g_d = somigliana(lat)
-                * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 * h * h / (A * A));
-            let g_n = -NORTH_GRAVITY_COEFF * h * (2.0 * lat).sin();
-            Vector3::new(g_n, 0.0, g_d)
+            let g0 = GAMMA_E * (1.0 + K_SOMIGLIANA * s2) / (1.0 - E2 * s2).sqrt();
+            let g_d =
+                g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 * h * h / (A * A));
+            (-NORTH_GRAVITY_COEFF * h * sin_2lat, g_d)
         }
         GravityModel::Seed => {
+            use wgs84::seed::{ALPHA, BETA, G0};
             let q = 1.0 + h / wgs84::seed::R;
-            Vector3::new(0.0, 0.0, seed_surface_gravity(lat) / (q * q))
+            let g = G0 * (1.0 + ALPHA * s2 + BETA * sin_2lat * sin_2lat);
+            (0.0, g / (q * q))
         }
     }
 }

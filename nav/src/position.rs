@@ -231,8 +231,9 @@ impl Position {
     /// the WGS-84 north term `−8.08e-9 h sin 2L` (Groves eq. 2.140) becomes
     /// `−2 · 8.08e-9 h sin L · u` in `w`.
     pub fn gravity_w(&self, model: GravityModel) -> Vector3<f64> {
-        let lat = self.lat();
-        let g_d = gravity::gravity_n(model, lat, self.h).z;
+        let s = self.sin_lat();
+        let c = self.c_ew[(2, 0)].hypot(self.c_ew[(2, 1)]);
+        let (_, g_d) = gravity::gravity_from_sin_cos(model, s, c, self.h);
         match model {
             GravityModel::Wgs84 => {
                 let k = -2.0 * gravity::NORTH_GRAVITY_COEFF * self.h * self.sin_lat();
@@ -255,7 +256,9 @@ impl Position {
     /// re-orthonormalized. The accuracy of the step is that of `θ`: e.g.
     /// `θ = ω(t + dt/2) dt` is second order. Pole-safe.
     pub fn step(&mut self, theta_ew_w: &Vector3<f64>, delta_h: f64) {
-        self.c_ew = orthonormalize(&(self.c_ew * dcm_from_rotvec(theta_ew_w)));
+        let c = self.c_ew * dcm_from_rotvec(theta_ew_w);
+        // One Newton–Schulz correction keeps an already orthonormal matrix so to rounding.
+        self.c_ew = c - 0.5 * c * (c.transpose() * c - Matrix3::identity());
         self.h += delta_h;
     }
 
@@ -401,7 +404,8 @@ mod tests {
         // A pure vertical rotation changes only the wander angle.
         let mut q = p0;
         q.step(&Vector3::new(0.0, 0.0, 0.3), 0.0);
-        assert!((q.down_e() - p0.down_e()).norm() < 1e-16);
+        // Rounding of the rotation and its orthonormality correction: a few ulp.
+        assert!((q.down_e() - p0.down_e()).norm() < 1e-15);
         assert!((q.wander_angle() - 0.3).abs() < 1e-15);
     }
 

@@ -63,20 +63,18 @@ impl Strapdown {
         };
         self.prev = Some((*dtheta, *dvel));
 
-        // Mid-interval state: velocity extrapolated from the last change, height by v_D.
+        // Mid-interval rates: velocity extrapolated from the last change; the earth rate, fixed
+        // in e, turns in w at −ω_ew (d/dt ω_ie^w = −ω_ew^w × ω_ie^w); radii and gravity
+        // change too little over half an interval to matter.
         let v_mid = self.v_w + 0.5 * self.dv_w_prev;
-        let mut mid = self.pos;
-        mid.step(
-            &(0.5 * dt * self.pos.transport_rate_w(&v_mid)),
-            -0.5 * dt * v_mid.z,
-        );
-        let w_ie = mid.earth_rate_w();
-        let w_ew = mid.transport_rate_w(&v_mid);
+        let w_ew = self.pos.transport_rate_w(&v_mid);
+        let w_ie_start = self.pos.earth_rate_w();
+        let w_ie = w_ie_start - 0.5 * dt * w_ew.cross(&w_ie_start);
         let zeta = (w_ie + w_ew) * dt;
+        let g_w = self.pos.gravity_w(self.gravity);
 
         let f_w = self.q_wb * dv_b;
-        let dv_w = f_w - 0.5 * zeta.cross(&f_w)
-            + (mid.gravity_w(self.gravity) - (2.0 * w_ie + w_ew).cross(&v_mid)) * dt;
+        let dv_w = f_w - 0.5 * zeta.cross(&f_w) + (g_w - (2.0 * w_ie + w_ew).cross(&v_mid)) * dt;
         let v_old = self.v_w;
         self.v_w += dv_w;
         self.dv_w_prev = dv_w;
@@ -85,7 +83,7 @@ impl Strapdown {
         self.q_wb.renormalize_fast();
 
         let v_mean = 0.5 * (v_old + self.v_w);
-        let theta = mid.transport_rate_w(&v_mean) * dt;
+        let theta = self.pos.transport_rate_w(&v_mean) * dt;
         self.pos.step(&theta, -v_mean.z * dt);
     }
 
@@ -157,5 +155,132 @@ mod tests {
         s.update(&(c_bn * w_in * dt), &(c_bn * f_n * dt), dt);
         assert!((s.v_n() - v_n).norm() < 1e-9, "{}", s.v_n() - v_n);
         assert!((s.euler().yaw - e.yaw).abs() < 1e-12 && s.euler().pitch.abs() < 1e-12);
+    }
+}
+
+/// Coning: a body in classical coning motion, its exact angle increments fed to
+/// [`Strapdown::update`] with and without the coning correction.
+#[cfg(test)]
+mod coning {
+    use std::f64::consts::PI;
+
+    use nalgebra::{UnitQuaternion, Vector3};
+
+    use super::Strapdown;
+    use crate::attitude::{Euler, q_from_rotvec, rotvec_from_q};
+    use crate::ecef::Llh;
+    use crate::gravity::GravityModel;
+
+    const ALPHA: f64 = 0.1;
+    const OMEGA: f64 = 2.0 * PI;
+
+    /// Classical coning (Savage, *Strapdown Analytics* §7.1.1.1; Ignagni 1990): the body's
+    /// attitude w.r.t. a non-rotating reference is the rotation by α about the axis
+    /// u(t) = (0, cos Ωt, sin Ωt), which itself turns about x at Ω:
+    /// `q(t) = R_x(Ωt) q(α e_y) R_x(−Ωt)`.
+    fn exact(t: f64) -> UnitQuaternion<f64> {
+        let (s, c) = (OMEGA * t).sin_cos();
+        q_from_rotvec(&(ALPHA * Vector3::new(0.0, c, s)))
+    }
+
+    /// The body rate of that motion, from q̇ = ½ q ⊗ ω, is
+    /// `ω = (−2Ω sin²(α/2), −Ω sin α sin Ωt, Ω sin α cos Ωt)`; its exact integral over
+    /// [t0, t1], with the differences of sines and cosines written as products (no
+    /// cancellation).
+    fn increment(t0: f64, t1: f64) -> Vector3<f64> {
+        let (mid, half) = (0.5 * OMEGA * (t0 + t1), 0.5 * OMEGA * (t1 - t0));
+        let k = 2.0 * ALPHA.sin() * half.sin();
+        Vector3::new(
+            -2.0 * OMEGA * (0.5 * ALPHA).sin().powi(2) * (t1 - t0),
+            -k * mid.sin(),
+            k * mid.cos(),
+        )
+    }
+
+    /// The attitude error angle (rad) after `duration` of updates of `dt`.
+    ///
+    /// The mechanization always turns its frame `w` with the earth and transport rates (the
+    /// `q(−ζ)` factor), so two instances are stepped side by side: `body` gets the coning
+    /// increments, `frame` gets none. Both get zero velocity increments, so neither the
+    /// velocity nor the position depends on the attitude (free fall from 20 km: 18 km in 60
+    /// s) and both see the same ζ bit for bit; then `frame⁻¹ · body` is exactly the product
+    /// of the body-side updates `∏ q(α_k)`, the body's motion w.r.t. its start as an
+    /// attitude algorithm in a non-rotating frame computes it.
+    fn attitude_error(coning: bool, dt: f64, duration: f64) -> f64 {
+        let start = || {
+            let mut s = Strapdown::new(
+                Llh::new(0.9, 0.0, 20_000.0),
+                Vector3::zeros(),
+                Euler::new(0.0, 0.0, 0.0),
+                GravityModel::Wgs84,
+            );
+            s.coning = coning;
+            s
+        };
+        let (mut body, mut frame) = (start(), start());
+        let n = (duration / dt).round() as usize;
+        let zero = Vector3::zeros();
+        for k in 1..=n {
+            let dtheta = increment((k - 1) as f64 * dt, k as f64 * dt);
+            body.update(&dtheta, &zero, dt);
+            frame.update(&zero, &zero, dt);
+        }
+        let computed = frame.q_wb.inverse() * body.q_wb;
+        let truth = exact(0.0).inverse() * exact(n as f64 * dt);
+        rotvec_from_q(&(truth.inverse() * computed)).norm()
+    }
+
+    /// Drift rates (rad/s) of classical coning at an update interval h, x = Ωh.
+    ///
+    /// The exact rotation vector of one interval differs from the angle increment by the
+    /// coning (non-commutativity) term, along the cone axis (Bortz; Savage 1998, "Strapdown
+    /// inertial navigation integration algorithm design, part 1", JGCD 21(1), §"classical
+    /// coning"): `½ sin²α (x − sin x)` per interval. An algorithm without correction drifts
+    /// at that rate,
+    ///   `ε₁ = ½ Ω sin²α (1 − sin x / x)  ≈  Ω³ h² sin²α / 12`;
+    /// the one-previous-sample correction `(Δθ_prev × Δθ)/12` (Ignagni 1990, JGCD 13(2),
+    /// algorithm "1 + 1 previous") adds, for these increments,
+    /// `(1/12)·2 sin²α (1 − cos x) sin x` per interval, leaving
+    ///   `ε₂ = sin²α [ (x − sin x)/2 − (1 − cos x) sin x / 6 ] / h  ≈  Ω sin²α x⁴ / 60`.
+    fn drift_rates(h: f64) -> (f64, f64) {
+        let x = OMEGA * h;
+        let s2 = ALPHA.sin().powi(2);
+        let uncorrected = 0.5 * OMEGA * s2 * (1.0 - x.sin() / x);
+        let corrected = s2 * (0.5 * (x - x.sin()) - (1.0 - x.cos()) * x.sin() / 6.0) / h;
+        (uncorrected, corrected)
+    }
+
+    /// The closed-form increments and attitude belong to the same motion: at 10 kHz with the
+    /// correction the computed attitude matches the exact one to rounding (ε₂ T ≈ 1e-17).
+    #[test]
+    fn the_coning_increments_integrate_to_the_exact_attitude() {
+        let e = attitude_error(true, 1e-4, 2.0);
+        assert!(e < 1e-11, "{e:e} rad");
+    }
+
+    /// α = 0.1 rad, Ω = 2π rad/s, 100 Hz, 60 s (60 whole cones): without the correction the
+    /// attitude drifts at ε₁ (within 5%); with it, the drift is ≥ 100× smaller and matches
+    /// ε₂ over 60 s plus one interval at ε₁ (the first update has no previous sample).
+    #[test]
+    fn the_coning_correction_removes_the_coning_drift() {
+        let (h, duration) = (0.01, 60.0);
+        let (eps1, eps2) = drift_rates(h);
+        let small_angle = OMEGA.powi(3) * h * h * ALPHA.sin().powi(2) / 12.0;
+        let off = attitude_error(false, h, duration);
+        let on = attitude_error(true, h, duration);
+        let (want_off, want_on) = (eps1 * duration, eps2 * (duration - h) + eps1 * h);
+        eprintln!(
+            "coning α = {ALPHA} rad, Ω = 2π rad/s, h = {h} s, {duration} s: \
+             uncorrected {off:.6e} rad (ε₁T = {want_off:.6e}, Ω³h²sin²α/12·T = {:.6e}), \
+             corrected {on:.6e} rad (expected {want_on:.6e}), ratio {:.0}",
+            small_angle * duration,
+            off / on
+        );
+        assert!(
+            (off / want_off - 1.0).abs() < 0.05,
+            "{off:e} vs {want_off:e}"
+        );
+        assert!((on / want_on - 1.0).abs() < 0.05, "{on:e} vs {want_on:e}");
+        assert!(off >= 100.0 * on, "ratio {}", off / on);
     }
 }

@@ -195,40 +195,6 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn escaping_entry_names_are_refused() {
-        for bad in ["../x", "a/../../x", "/etc/passwd", "..\\x", "C:\\x"] {
-            assert!(checked_entry_name(bad).is_err(), "{bad}");
-        }
-        for ok in [
-            "modelDescription.xml",
-            "binaries/linux64/a.so",
-            "resources/a..b",
-        ] {
-            assert!(checked_entry_name(ok).is_ok(), "{ok}");
-        }
-    }
-
-    #[test]
-    fn close_names_are_suggested() {
-        let names = ["v_north", "v_east", "lat", "lon"];
-        assert_eq!(closest_names("v_nort", names.into_iter()), ["v_north"]);
-        assert!(closest_names("zzzzzzzz", names.into_iter()).is_empty());
-    }
-
-    #[test]
-    fn units_are_read_per_variable() {
-        let xml = r#"<ModelVariables><ScalarVariable name="a" valueReference="0"><Real unit="m" start="1"/></ScalarVariable><ScalarVariable name="b" valueReference="1"><Real/></ScalarVariable></ModelVariables>"#;
-        let u = units_from_xml(xml);
-        assert_eq!(u.get("a").map(String::as_str), Some("m"));
-        assert!(!u.contains_key("b"));
-    }
-}
-
 /// The text of `schuler info`: what `fmpy info` shows, plus units and capabilities.
 pub fn info(fmu: &Fmu) -> String {
     use std::fmt::Write;
@@ -270,8 +236,8 @@ pub fn info(fmu: &Fmu) -> String {
     let _ = writeln!(s, "\nVariables ({})", md.num_variables());
     let _ = writeln!(
         s,
-        "{:<24} {:>4} {:<8} {:<20} {:<10} {:<14} {}",
-        "name", "vr", "type", "causality", "unit", "start", "description"
+        "{:<24} {:>4} {:<8} {:<20} {:<10} {:<14} description",
+        "name", "vr", "type", "causality", "unit", "start"
     );
     for v in md.get_model_variables() {
         let start = match &v.elem {
@@ -293,4 +259,38 @@ pub fn info(fmu: &Fmu) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escaping_entry_names_are_refused() {
+        for bad in ["../x", "a/../../x", "/etc/passwd", "..\\x", "C:\\x"] {
+            assert!(checked_entry_name(bad).is_err(), "{bad}");
+        }
+        for ok in [
+            "modelDescription.xml",
+            "binaries/linux64/a.so",
+            "resources/a..b",
+        ] {
+            assert!(checked_entry_name(ok).is_ok(), "{ok}");
+        }
+    }
+
+    #[test]
+    fn close_names_are_suggested() {
+        let names = ["v_north", "v_east", "lat", "lon"];
+        assert_eq!(closest_names("v_nort", names.into_iter()), ["v_north"]);
+        assert!(closest_names("zzzzzzzz", names.into_iter()).is_empty());
+    }
+
+    #[test]
+    fn units_are_read_per_variable() {
+        let xml = r#"<ModelVariables><ScalarVariable name="a" valueReference="0"><Real unit="m" start="1"/></ScalarVariable><ScalarVariable name="b" valueReference="1"><Real/></ScalarVariable></ModelVariables>"#;
+        let u = units_from_xml(xml);
+        assert_eq!(u.get("a").map(String::as_str), Some("m"));
+        assert!(!u.contains_key("b"));
+    }
 }

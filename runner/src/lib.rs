@@ -1,7 +1,9 @@
 //! The `schuler` command line is a thin shell over this library: packaging our FMUs, opening
-//! any FMI 2.0 FMU safely, and running one FMU on its own.
+//! any FMI 2.0 FMU safely, running one FMU on its own, and co-simulating coupled FMUs.
 
 pub mod csv;
 pub mod fmu;
+pub mod master;
 pub mod package;
+pub mod scenario;
 pub mod simulate;

@@ -6,6 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
+use runner::master::{Algorithm, Master, Options};
+use runner::scenario::{self, Scenario};
 use runner::{fmu::Fmu, package, simulate};
 
 #[derive(Parser)]
@@ -52,6 +54,43 @@ enum Command {
         #[arg(long)]
         log: bool,
     },
+    /// Co-simulate coupled FMUs at a fixed communication step and write every output as CSV
+    /// (columns `time`, then `NAME.var` for every output of every FMU).
+    Run {
+        /// An FMU and its instance name; repeatable.
+        #[arg(long = "fmu", value_name = "NAME=PATH", required = true)]
+        fmus: Vec<String>,
+        /// Output A.x feeds input B.u at every step; `A=B` connects every output of A to the
+        /// input of the same name of B. Repeatable.
+        #[arg(long = "connect", value_name = "A.x=B.u")]
+        connections: Vec<String>,
+        /// Output A.x sets parameter B.p once, during initialization. Repeatable.
+        #[arg(long = "param-connect", value_name = "A.x=B.p")]
+        parameter_connections: Vec<String>,
+        /// Set a parameter or start value before initialization. Repeatable.
+        #[arg(long = "set", value_name = "NAME.var=VALUE")]
+        settings: Vec<String>,
+        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        start_time: f64,
+        #[arg(long, allow_negative_numbers = true)]
+        stop_time: f64,
+        /// Communication step size (s).
+        #[arg(long, allow_negative_numbers = true)]
+        step: f64,
+        /// gauss-seidel (sequential, newest values; no algebraic loops) or jacobi (parallel,
+        /// values from the start of the step).
+        #[arg(long, default_value = "gauss-seidel")]
+        algorithm: Algorithm,
+        /// Time between CSV rows, an integer multiple of the step; default: every step.
+        #[arg(long, allow_negative_numbers = true)]
+        output_interval: Option<f64>,
+        /// CSV file to write; default: standard output.
+        #[arg(long)]
+        output: Option<PathBuf>,
+        /// Pass loggingOn = true to the FMUs and show their informational messages.
+        #[arg(long)]
+        log: bool,
+    },
 }
 
 /// Prints the FMUs' log messages to standard error (errors and warnings always, the rest
@@ -72,8 +111,59 @@ impl log::Log for StderrLog {
     fn flush(&self) {}
 }
 
+fn install_logger(verbose: bool) {
+    let _ = log::set_boxed_logger(Box::new(StderrLog { verbose }))
+        .map(|()| log::set_max_level(log::LevelFilter::Info));
+}
+
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Run {
+            fmus,
+            connections,
+            parameter_connections,
+            settings,
+            start_time,
+            stop_time,
+            step,
+            algorithm,
+            output_interval,
+            output,
+            log,
+        } => {
+            install_logger(log);
+            let options = Options {
+                start_time,
+                stop_time,
+                step,
+                algorithm,
+                output_interval,
+                logging: log,
+            };
+            let system = Scenario {
+                fmus,
+                connections,
+                parameter_connections,
+                settings,
+            }
+            .system()?;
+            let mut master = Master::new(&system, options)?;
+            match output {
+                Some(file) => {
+                    let f = std::fs::File::create(&file)
+                        .with_context(|| format!("cannot create {}", file.display()))?;
+                    let mut w = std::io::BufWriter::new(f);
+                    scenario::run_to_csv(&mut master, &mut w).map_err(|e| {
+                        anyhow::anyhow!("{e:#} (rows so far kept in {})", file.display())
+                    })?;
+                }
+                None => {
+                    let stdout = std::io::stdout();
+                    let mut w = std::io::BufWriter::new(stdout.lock());
+                    scenario::run_to_csv(&mut master, &mut w)?;
+                }
+            }
+        }
         Command::Export { out, test_fmus } => {
             let written = package::export_all(&out, test_fmus)?;
             if written.is_empty() {
@@ -96,8 +186,7 @@ fn run(cli: Cli) -> Result<()> {
             output,
             log,
         } => {
-            let _ = log::set_boxed_logger(Box::new(StderrLog { verbose: log }))
-                .map(|()| log::set_max_level(log::LevelFilter::Info));
+            install_logger(log);
             let path = fmu;
             let fmu = Fmu::open(&path)?;
             let experiment = fmu.description().default_experiment.as_ref();

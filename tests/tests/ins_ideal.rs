@@ -24,3 +24,27 @@ fn ideal_imu_reproduces_both_seed_missions_at_100_hz() {
         assert!(a.iter().all(|x| x.abs() <= 1e-8), "{mission}: {a:?}");
     }
 }
+
+/// The same flights at 10 Hz increments and at 100 Hz from rates. The counters are exact at
+/// any step, so 10 Hz loses only what the mechanization's mid-interval extrapolations lose
+/// (O(h²) per step on smooth flight); rates are averaged over each step (trapezoid, O(h³)
+/// per step on the slowly turning earth-and-transport rate): both stay far below a metre in
+/// an hour of these constant-velocity flights. The bounds (0.1 m at 10 Hz, 1 m for rates) are
+/// loose on purpose; the figures are printed.
+#[test]
+fn ideal_imu_at_10_hz_and_from_rates_at_100_hz() {
+    for mission in ["london-amsterdam", "london-glasgow"] {
+        for (h, input, bound) in [(0.1, "increments", 0.1), (0.01, "rates", 1.0)] {
+            let (e, a) = fly(mission, h, input);
+            eprintln!(
+                "{mission} {} Hz {input}: error N/E/D {e:?} m, attitude {a:?} rad",
+                (1.0 / h).round()
+            );
+            assert!(
+                e[0].hypot(e[1]) <= bound && e[2].abs() <= bound,
+                "{mission} {input} at {h} s: {e:?}"
+            );
+            assert!(a.iter().all(|x| x.abs() <= 1e-6), "{mission}: {a:?}");
+        }
+    }
+}

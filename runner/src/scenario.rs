@@ -1,0 +1,111 @@
+//! A system described as text (the arguments of `schuler run`), and a run written as CSV.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, anyhow, bail};
+
+use crate::csv;
+use crate::fmu::Fmu;
+use crate::master::{Kind, Master, Outputs, RunSummary, System, Value};
+
+/// The text form of a [`System`].
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Scenario {
+    /// `NAME=PATH`.
+    pub fmus: Vec<String>,
+    /// `A.x=B.u`; or `A=B`: every output of A to the input of the same name of B, except the
+    /// inputs connected explicitly.
+    pub connections: Vec<String>,
+    /// `A.x=B.p`: B's parameter p set from A's x once A is initialized.
+    pub parameter_connections: Vec<String>,
+    /// `A.v=VALUE`, set before initialization.
+    pub settings: Vec<String>,
+}
+
+/// `LEFT=RIGHT`, both non-empty, split at the first `=`.
+fn split<'s>(flag: &str, s: &'s str, form: &str) -> Result<(&'s str, &'s str)> {
+    match s.split_once('=') {
+        Some((l, r)) if !l.trim().is_empty() && !r.trim().is_empty() => Ok((l.trim(), r.trim())),
+        _ => bail!("{flag} \"{s}\" is not of the form {form}"),
+    }
+}
+
+impl Scenario {
+    /// Opens the FMUs and records the wiring; names are resolved by [`Master::new`].
+    pub fn system(&self) -> Result<System> {
+        let mut system = System::new();
+        for arg in &self.fmus {
+            let (name, path) = split("--fmu", arg, "NAME=PATH")?;
+            let fmu = Fmu::open(&PathBuf::from(path)).with_context(|| format!("FMU \"{name}\""))?;
+            system.add_fmu(name, fmu)?;
+        }
+        let mut by_name = Vec::new();
+        for arg in &self.connections {
+            let (from, to) = split("--connect", arg, "A.x=B.u or A=B")?;
+            if from.contains('.') || to.contains('.') {
+                system
+                    .connect(from, to)
+                    .with_context(|| format!("--connect {arg}"))?;
+            } else {
+                by_name.push((arg, from, to));
+            }
+        }
+        for arg in &self.parameter_connections {
+            let (from, to) = split("--param-connect", arg, "A.x=B.p")?;
+            system
+                .connect_parameter(from, to)
+                .with_context(|| format!("--param-connect {arg}"))?;
+        }
+        for (arg, from, to) in by_name {
+            system
+                .connect_by_name(from, to, Kind::Input, "")
+                .with_context(|| format!("--connect {arg}"))?;
+        }
+        for arg in &self.settings {
+            let (target, value) = split("--set", arg, "NAME.var=VALUE")?;
+            system
+                .set(target, value)
+                .with_context(|| format!("--set {arg}"))?;
+        }
+        if system.fmus.is_empty() {
+            bail!("no FMU given (--fmu NAME=PATH)");
+        }
+        Ok(system)
+    }
+}
+
+/// Appends one CSV row: the time, then every value.
+pub fn csv_row(line: &mut String, t: f64, outputs: &Outputs) {
+    line.clear();
+    line.push_str(&csv::number(t));
+    for v in outputs.values() {
+        line.push(',');
+        match v {
+            Value::Real(x) => line.push_str(&csv::number(*x)),
+            Value::Integer(x) => line.push_str(&x.to_string()),
+            Value::Boolean(x) => line.push_str(if *x { "true" } else { "false" }),
+            Value::String(s) => line.push_str(&csv::field(s)),
+        }
+    }
+    line.push('\n');
+}
+
+/// Runs the master and writes `time` and every recorded variable as CSV, row by row as they
+/// are computed: a run that fails keeps the rows before the failure.
+pub fn run_to_csv(master: &mut Master, out: &mut dyn Write) -> Result<RunSummary> {
+    let header: Vec<String> = std::iter::once("time".to_owned())
+        .chain(master.columns().iter().map(|c| csv::field(c)))
+        .collect();
+    let write_error = |e: std::io::Error| anyhow!("cannot write the results: {e}");
+    writeln!(out, "{}", header.join(",")).map_err(write_error)?;
+    let mut line = String::new();
+    let result = master.run(|t, outputs| {
+        csv_row(&mut line, t, outputs);
+        out.write_all(line.as_bytes()).map_err(write_error)
+    });
+    let flushed = out.flush().map_err(write_error);
+    let summary = result?;
+    flushed?;
+    Ok(summary)
+}
