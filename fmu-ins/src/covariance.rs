@@ -83,7 +83,6 @@ impl Covariance {
     /// The continuous-time system matrix at an operating point.
     pub fn system(&self, op: &Operating) -> Mat {
         let (r_n, r_e) = schuler_nav::radii::radii(op.lat);
-        let r = (r_n * r_e).sqrt() + op.h;
         let w_ie = schuler_nav::rates::earth_rate_n(op.lat);
         let w_en = schuler_nav::rates::transport_rate_n(op.lat, op.h, &op.v_n);
         let mut f = Mat::zeros();
@@ -91,9 +90,11 @@ impl Covariance {
         put(&mut f, POS, VEL, &Matrix3::identity());
         put(&mut f, VEL, ATT, &skew(&op.f_n));
         put(&mut f, VEL, VEL, &-skew(&(2.0 * w_ie + w_en)));
-        f[(VEL, POS)] = -op.g / r;
-        f[(VEL + 1, POS + 1)] = -op.g / r;
-        f[(VEL + 2, POS + 2)] = 2.0 * op.g / r;
+        // Horizontal gravity tilts with position over the meridian and prime-vertical radii;
+        // the vertical gradient is 2g/R with R the Gaussian mean radius.
+        f[(VEL, POS)] = -op.g / (r_n + op.h);
+        f[(VEL + 1, POS + 1)] = -op.g / (r_e + op.h);
+        f[(VEL + 2, POS + 2)] = 2.0 * op.g / ((r_n * r_e).sqrt() + op.h);
         put(&mut f, VEL, BA, &op.c_nb);
         put(&mut f, VEL, MA, &op.c_nb);
         put(&mut f, ATT, ATT, &-skew(&(w_ie + w_en)));

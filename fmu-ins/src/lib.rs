@@ -730,6 +730,19 @@ impl Model for Ins {
             self.nav.v_w.z += dv_down;
         }
 
+        let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+        let state_finite = finite(&self.nav.v_w)
+            && finite(&self.f_meas)
+            && finite(&self.w_meas)
+            && self.nav.pos.h().is_finite()
+            && self.nav.pos.c_ew().iter().all(|x| x.is_finite())
+            && self.nav.q_wb.coords.iter().all(|x| x.is_finite());
+        if !state_finite {
+            return Err(format!(
+                "the navigation solution is no longer finite (increments Δθ = {dtheta:?} rad, \
+                 Δv = {dvel:?} m/s over {h} s)"
+            ));
+        }
         let due = match &mut self.covariance {
             Some((_, interval, pending)) => {
                 *pending += h;

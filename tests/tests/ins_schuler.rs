@@ -14,7 +14,12 @@
 //!   (ω_f T_s = 0.29 rad), with δE(T_s) = 14% of the peak.
 //! - The horizontal earth rate turns a tilt ψ into heading and back (ψ̇ = −ω_ie × ψ): −1.4% on
 //!   the gyro-bias drift at 1 h, −0.34% / −1.45% on the pitch-error oscillation at ¼ / ½ T_s.
+//! - The north channel oscillates at √(g/R_N), not √(g/R): R_N is 0.13% below √(R_N R_E), a
+//!   further −0.03% / −0.13% on δN at ¼ / ½ T_s and a phase shift of 0.065% (1.6 m of the
+//!   806 m velocity-error oscillation at ½ T_s).
 //!
+//! With these in, the nonlinear INS matches the linear model to ~1e-5 of the error; the tests
+//! hold it to 0.2% of the error scale, and the closed forms to the issue's tolerances.
 //! Stationary increments are exact at any step, so the runs use h = 0.1 s; one test checks
 //! that 0.01 s gives the same errors.
 
@@ -42,6 +47,10 @@ struct Earth {
     ws: f64,
     /// Foucault rate ω_ie sin L.
     wf: f64,
+    /// g/(R_N + h) and g/(R_E + h): the north and east Schuler frequencies squared, for the
+    /// linear model (the one-axis formulas use ω_s² = g/R; R_N is 0.13% below R, which shifts
+    /// the phase of δN by 0.065%).
+    w2: [f64; 2],
 }
 
 impl Earth {
@@ -85,6 +94,7 @@ fn stationary(alt: f64, ins: &[P]) -> (Coupled, Earth) {
         r,
         ws: (g / r).sqrt(),
         wf: OMEGA_IE * LAT.sin(),
+        w2: [g / (r_n + alt), g / (r_e + alt)],
     };
     (c, earth)
 }
@@ -98,12 +108,12 @@ fn sample(c: &Coupled) -> Sample {
     }
 }
 
-/// Runs to `until` at step `h`, sampling every second.
+/// Runs to `until` (rounded up to a whole second) at step `h` (dividing 1 s), sampling every
+/// second.
 fn record(c: &mut Coupled, until: f64, h: f64) -> Vec<Sample> {
     let mut out = vec![sample(c)];
-    while c.t < until - 1e-9 {
-        let next = (c.t + 1.0).min(until);
-        c.run(next, h);
+    for t in 1..=until.ceil() as usize {
+        c.run(t as f64, h);
         out.push(sample(c));
     }
     out
@@ -131,7 +141,7 @@ fn zero_crossings(samples: &[Sample], f: impl Fn(&Sample) -> f64) -> Vec<f64> {
 
 /// The linear ψ-angle error model of a stationary INS with earth rate and Schuler feedback,
 /// horizontal channels only (the baro loop holds δD ≈ 0), integrated with RK4 at 1 s:
-/// δṙ = δv, δv̇ = f × ψ − 2ω_ie × δv − (g/R) δr_h + b_n, ψ̇ = −ω_ie × ψ − ε_n,
+/// δṙ = δv, δv̇ = f × ψ − 2ω_ie × δv − (g/(R_N, R_E)) δr_h + b_n, ψ̇ = −ω_ie × ψ − ε_n,
 /// f = (0, 0, −g), ω_ie = Ω(cos L, 0, −sin L). Returns δN, δE at `t`.
 fn linear_model(
     earth: &Earth,
@@ -157,7 +167,7 @@ fn linear_model(
         let mut d = [0.0; 9];
         for k in 0..2 {
             d[k] = x[3 + k];
-            d[3 + k] = fp[k] - 2.0 * cor[k] - earth.ws * earth.ws * x[k] + accel_n[k];
+            d[3 + k] = fp[k] - 2.0 * cor[k] - earth.w2[k] * x[k] + accel_n[k];
         }
         for k in 0..3 {
             d[6 + k] = -rot[k] - gyro_n[k];
@@ -371,9 +381,11 @@ fn an_initial_velocity_error_gives_the_schuler_oscillation() {
 /// z accelerometer bias, no aiding: the height error diverges,
 /// δḧ = (2g/R) δh − b ⇒ |δh| = (b/(2ω_s²))(cosh(√2 ω_s t) − 1).
 ///
-/// The INS's WGS-84 gravity falls off with height 0.35% faster than 2g/R (the (1 + f + m −
-/// 2f sin²L)R/a factor of the normal-gravity height law), which makes |δh| 0.25% larger at
-/// 1800 s than the formula: inside the 1%.
+/// What the formula leaves out: the INS's WGS-84 gravity falls off with height 0.35% faster
+/// than 2g/R (the (1 + f + m − 2f sin²L)R/a factor of the normal-gravity height law: +0.25% on
+/// |δh| at 1800 s), and the Coriolis loop δv_D → δv_E → δv_D through 2ω_ie cos L slows the
+/// divergence by a comparable amount; the measured net is below +0.1% (printed), inside the
+/// 1%.
 #[test]
 fn a_vertical_accelerometer_bias_diverges_without_aiding() {
     let b = 1e-4;
@@ -399,13 +411,17 @@ fn a_vertical_accelerometer_bias_diverges_without_aiding() {
 
 /// The third-order baro loop, with all poles at −a = −1/τ: for a constant accelerometer
 /// error b (down) and a baro bias β the height error is, from zero initial errors,
-/// δh(t) = β [1 − e^{−at}(1 − 2at + a²t²/2)] − b t² e^{−at}/2
-/// (δh/β = 1 − s³/(s+a)³, δh/b = −1/(s+a)³). Steady state: the â state absorbs b
-/// (â → −b + 2gβ/R) and δh → β. Peaks: the β term overshoots to 1.206 β at t = (3 − √3)τ,
-/// the b term reaches −2e⁻² bτ² = −0.271 bτ² at t = 2τ.
-fn baro_loop_height(beta: f64, b: f64, tau: f64, t: f64) -> f64 {
+/// δh(t) = β [1 − e^{−at}(1 − 2at + a²t²/2)] + (γβ − b) t² e^{−at}/2, γ = 2g/R
+/// (δh/β = 1 − s³/(s+a)³ through e = δh − β; the loop's gravity-cancelling 2g/R in k2 acts on
+/// e, the INS's gravity error −γ δh on δh, so β also drives the loop like an accelerometer
+/// error −γβ; δh/b = −1/(s+a)³). Steady state: the â state absorbs b and the gravity error
+/// (â → γβ − b) and δh → β. Peaks: the first term overshoots to 1.206 β at t = (3 − √3)τ, the
+/// second reaches 2e⁻²|γβ − b|τ² = 0.271 |γβ − b| τ² at t = 2τ.
+fn baro_loop_height(earth: &Earth, beta: f64, b: f64, tau: f64, t: f64) -> f64 {
     let x = t / tau;
-    beta * (1.0 - (-x).exp() * (1.0 - 2.0 * x + 0.5 * x * x)) - b * t * t * (-x).exp() / 2.0
+    let gamma = 2.0 * earth.g / earth.r;
+    beta * (1.0 - (-x).exp() * (1.0 - 2.0 * x + 0.5 * x * x))
+        + (gamma * beta - b) * t * t * (-x).exp() / 2.0
 }
 
 /// The loop's white-noise gain: a baro noise of σ per sample of Δt (density σ²Δt) gives the
@@ -436,7 +452,7 @@ fn baro_noise_std(sigma: f64, dt: f64, tau: f64) -> f64 {
 #[test]
 fn the_baro_loop_holds_the_height_at_the_baro_bias() {
     let (b, beta, tau) = (1e-4, 5.0, 100.0);
-    let (mut c, _) = stationary(
+    let (mut c, earth) = stationary(
         0.0,
         &[
             P::R("accel_bias_z", b),
@@ -446,11 +462,12 @@ fn the_baro_loop_holds_the_height_at_the_baro_bias() {
         ],
     );
     let mut worst: f64 = 0.0;
-    let scale = 1.206 * beta + 0.271 * b * tau * tau;
-    while c.t < 1800.0 - 1e-9 {
-        c.run(c.t + 10.0, H);
+    let gamma = 2.0 * earth.g / earth.r;
+    let scale = 1.206 * beta.abs() + 0.271 * (gamma * beta - b).abs() * tau * tau;
+    for k in 1..=180 {
+        c.run(10.0 * k as f64, H);
         let dh = -c.error_ned()[2];
-        worst = worst.max((dh - baro_loop_height(beta, b, tau, c.t)).abs());
+        worst = worst.max((dh - baro_loop_height(&earth, beta, b, tau, c.t)).abs());
         assert!(dh.abs() <= scale * 1.01, "t = {}: δh {dh}", c.t);
     }
     let dh = -c.error_ned()[2];
@@ -459,7 +476,8 @@ fn the_baro_loop_holds_the_height_at_the_baro_bias() {
          departure from the closed form {worst:.4} m ({:.3}% of the bound {scale:.3} m)",
         100.0 * worst / scale
     );
-    assert!(worst <= 0.01 * scale, "{worst}");
+    // Euler steps of the loop at h/τ = 1e-3: 0.2% of the scale is loose.
+    assert!(worst <= 0.002 * scale, "{worst}");
     assert!((dh - beta).abs() <= 1e-3, "{dh}");
 }
 
@@ -468,7 +486,7 @@ fn the_baro_loop_holds_the_height_at_the_baro_bias() {
 #[test]
 fn the_baro_loop_bounds_the_height_error_with_a_noisy_baro() {
     let (b, beta, sigma, tau) = (1e-4, 5.0, 2.0, 100.0);
-    let (mut c, _) = stationary(
+    let (mut c, earth) = stationary(
         0.0,
         &[
             P::R("accel_bias_z", b),
@@ -480,10 +498,10 @@ fn the_baro_loop_bounds_the_height_error_with_a_noisy_baro() {
     );
     let filtered = baro_noise_std(sigma, H, tau);
     let (mut worst, mut sum2, mut n): (f64, f64, usize) = (0.0, 0.0, 0);
-    while c.t < 3600.0 - 1e-9 {
-        c.run(c.t + 1.0, H);
+    for k in 1..=3600 {
+        c.run(k as f64, H);
         let dh = -c.error_ned()[2];
-        let d = dh - baro_loop_height(beta, b, tau, c.t);
+        let d = dh - baro_loop_height(&earth, beta, b, tau, c.t);
         worst = worst.max(d.abs());
         if c.t > 1000.0 {
             sum2 += d * d;
