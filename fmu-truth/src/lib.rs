@@ -250,7 +250,8 @@ impl Model for Truth {
             .parse()
             .map_err(|e| format!("parameter \"gravity_model\": {e}"))?;
         let mission = mission_from(values, ctx)?;
-        let mut trajectory = trajectory::build(&mission, gravity)?;
+        let mut trajectory = trajectory::build(&mission, gravity)
+            .map_err(|e| format!("mission \"{}\": {e}", values.string(MISSION)))?;
         if ctx.start_time != 0.0 {
             return Err(format!(
                 "the mission starts at t = 0; startTime {} is not supported",

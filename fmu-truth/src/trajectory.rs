@@ -330,12 +330,16 @@ impl Builder {
         self.fitter.fit(&std::array::from_fn(f))
     }
 
-    fn converged(series: &[Series]) -> bool {
+    /// Whether the series are resolved to rounding. Near a pole the NED-based values carry
+    /// rounding noise growing as 1/cos L (`rho_min` is the smallest cos L of the nodes), which
+    /// no split can remove: the bar is raised to that noise there.
+    fn converged(series: &[Series], rho_min: f64) -> bool {
+        let bar = CONVERGED.max(32.0 * f64::EPSILON / rho_min.max(f64::MIN_POSITIVE));
         series.iter().all(|s| {
             let scale = s.0.iter().fold(0.0f64, |m, c| m.max(c.abs()));
             let tail = s.0[cheb::N - 1].abs() + s.0[cheb::N].abs();
             // Unit vectors, direction cosines and m/s: 1 is the floor of every scale.
-            tail <= CONVERGED * scale.max(1.0)
+            tail <= bar * scale.max(1.0)
         })
     }
 
@@ -440,9 +444,15 @@ impl Builder {
         let v_e_series: [Series; 3] = std::array::from_fn(|k| self.fit(|j| v_e[j][k]));
         let n_series: [Series; 3] = std::array::from_fn(|k| self.fit(|j| nv.n[j][k]));
         let vn_series: [Series; 3] = std::array::from_fn(|k| self.fit(|j| nv.v_n[j][k]));
+        let rho_min =
+            nv.n.iter()
+                .fold(f64::INFINITY, |m, n| m.min(n.x.hypot(n.y)));
         let splittable = len > 2.0 * MIN_SEGMENT;
         if splittable
-            && !Self::converged(&[c_series.as_slice(), &v_e_series, &n_series, &vn_series].concat())
+            && !Self::converged(
+                &[c_series.as_slice(), &v_e_series, &n_series, &vn_series].concat(),
+                rho_min,
+            )
         {
             self.segment(phase, state, tau0, 0.5 * len)?;
             return self.segment(phase, state, tau0 + 0.5 * len, 0.5 * len);
@@ -536,7 +546,11 @@ impl Builder {
         series.extend((0..3).map(|k| self.fit(|j| w_in[j][k])));
         series.push(self.fit(|j| g_mag[j]));
         debug_assert_eq!(series.len(), out::COUNT);
-        if let Some(j) = (0..NP).find(|&j| mission::check_alt("altitude", nv.h[j]).is_err()) {
+        // Nodes run from the segment's end to its start: search from the start.
+        if let Some(j) = (0..NP)
+            .rev()
+            .find(|&j| mission::check_alt("altitude", nv.h[j]).is_err())
+        {
             return Err(format!(
                 "the flight leaves the valid altitude range: {:.1} m at t = {:.1} s",
                 nv.h[j],
@@ -642,7 +656,17 @@ fn phases(leg: &Leg, state: &State, gravity: GravityModel) -> Result<Vec<Phase>,
             let w = mission::turn_rate(turn, speed, g)?;
             let total = match extent {
                 Extent::Duration(d) => d,
-                Extent::Until(change) => change.abs() / w.abs() + roll_time,
+                Extent::Until(change) => {
+                    if change * w < 0.0 {
+                        return Err(format!(
+                            "heading_change {:.3}° turns the other way than the rate or bank \
+                             ({}): give them the same sign",
+                            change.to_degrees(),
+                            if w > 0.0 { "right" } else { "left" }
+                        ));
+                    }
+                    change.abs() / w.abs() + roll_time
+                }
             };
             blended(total, roll_time, w, vd, vd, "the turn")
         }

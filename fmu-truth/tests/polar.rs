@@ -26,11 +26,12 @@ fn polar_mission(to_lon_deg: f64) -> String {
     )
 }
 
-/// Meridian arc length from the equator, ∫ R_N dL, by 5-point Gauss–Legendre on 200 panels
-/// (R_N is analytic and varies by 1 % over the quadrant: exact to rounding, ~1e-9 m).
+/// Meridian arc length from the equator, ∫ R_N dL, by 5-point Gauss–Legendre on 64 panels
+/// (R_N is analytic and varies by 1 % over the quadrant; panels of ≤ 0.025 rad make the rule's
+/// error ~1e-20 relative: exact to rounding, ~1e-9 m).
 fn meridian_arc(lat: f64) -> f64 {
     let (x, w) = gauss5();
-    let n = 200;
+    let n = 64;
     let hw = 0.5 * lat / n as f64;
     (0..n)
         .map(|i| {
@@ -47,7 +48,11 @@ fn meridian_arc(lat: f64) -> f64 {
 fn lat_of_arc(m: f64) -> f64 {
     let mut lat = m / 6_367_449.0;
     for _ in 0..20 {
-        lat -= (meridian_arc(lat) - m) / radii(lat).0;
+        let step = (meridian_arc(lat) - m) / radii(lat).0;
+        lat -= step;
+        if step.abs() < 1e-16 {
+            break;
+        }
     }
     lat
 }
@@ -143,23 +148,43 @@ fn a_great_circle_exactly_over_the_pole() {
     );
 }
 
+/// On a polar map the two ends lie 10° from the pole, 178.854° apart in longitude: the chord
+/// passes 10° · cos(89.427°) = 0.1° from the pole.
+const NEAR_POLE_LON: f64 = 178.854;
+
+// The near-pole bug (fmu-truth/src/trajectory.rs, `Builder::converged` / `Builder::segment`):
+// near a pole the geodesic leg's NED velocity v_n (from Vincenty's azimuth) and hence
+// v_e = C_en(lat, lon) v_n carry rounding noise ~ε/colatitude, up to 2e-13 of |v| at 0.1° from
+// the pole. No segment length brings the tail of their fits below CONVERGED = 1e-14, so every
+// segment within ~0.6° of the pole is bisected down to MIN_SEGMENT (1.8 ms): 121 210 segments
+// (527 MB resident, ~90–115 s to initialize in a debug build), and the rates come from
+// derivatives of 1.8 ms fits of noisy data (f off by up to 2.6e-7 m/s² against a finite
+// difference of the ECEF velocity, against ~1e-12 elsewhere).
+
 #[test]
 fn a_great_circle_passing_a_tenth_of_a_degree_from_the_pole() {
-    // On a polar map the two ends lie 10° from the pole, 178.854° apart in longitude: the
-    // chord passes 10° · cos(89.427°) = 0.1° from the pole.
-    let to_lon = 178.854;
-    // The length from a first pass: the flight refuses a step past its end.
-    let dir = tempfile::tempdir().unwrap();
-    let mut probe = Sim::with_file(&dir, &polar_mission(to_lon), &[]);
-    let mut end = 0.0;
-    while probe.try_step_to(end + 1.0).is_ok() {
-        end += 1.0;
-    }
-    // The geodesic is shorter than over the pole, and longer than the chord through it.
-    assert!(end > 2.2e6 / SPEED && end < 2.24e6 / SPEED, "end {end}");
-    let outs = fly(to_lon, end, false);
+    // The end from nav's Vincenty inverse, the solution the FMU flies: used only to know where
+    // to stop sampling (the exact-pole test checks the geodesic independently, and the Python
+    // tests check great circles against geographiclib).
+    let lat = 80f64.to_radians();
+    let (s12, _, _) =
+        schuler_nav::geodesic::inverse(lat, 0.0, lat, NEAR_POLE_LON.to_radians()).unwrap();
+    // Shorter than over the pole (2 233 652 m), longer than the chord.
+    assert!(s12 > 2.2e6 && s12 < 2_233_651.0, "s12 {s12}");
+    let outs = fly(NEAR_POLE_LON, s12 / SPEED, true);
     let top = outs.iter().map(|o| o.lat()).fold(f64::MIN, f64::max);
     let miss = (FRAC_PI_2 - top).to_degrees();
     println!("near the pole: closest sample {miss:.4}° from it");
     assert!(miss > 0.08 && miss < 0.12, "closest approach {miss}°");
+}
+
+/// A flight of 8935 s needs ~150 segments of ≤ 60 s; bisecting around the one place where the
+/// NED frame is singular adds a few dozen. The exact crossing of the pole takes 1237; 5000 is
+/// a generous bound.
+#[test]
+fn a_great_circle_near_the_pole_needs_few_segments() {
+    use schuler_nav::gravity::GravityModel;
+    let m = truth::mission::Mission::from_toml(&polar_mission(NEAR_POLE_LON)).unwrap();
+    let t = truth::trajectory::build(&m, GravityModel::Wgs84).unwrap();
+    assert!(t.segment_count() < 5000, "{} segments", t.segment_count());
 }
