@@ -2,8 +2,12 @@
 //! any FMI 2.0 FMU safely, running one FMU on its own, and co-simulating coupled FMUs.
 
 pub mod csv;
+pub mod flight;
+pub mod fly;
 pub mod fmu;
 pub mod master;
 pub mod package;
+pub mod plot;
+pub mod report;
 pub mod scenario;
 pub mod simulate;

@@ -6,6 +6,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
+use runner::flight::{self, FlyScenario, Overrides};
+use runner::fly;
 use runner::master::{Algorithm, Master, Options};
 use runner::scenario::{self, Scenario};
 use runner::{fmu::Fmu, package, simulate};
@@ -91,6 +93,39 @@ enum Command {
         #[arg(long)]
         log: bool,
     },
+    /// Fly a scenario: the truth FMU flies it, the INS FMU navigates on its IMU signals; writes
+    /// trajectory.csv, summary.json, plots/*.svg and report.html.
+    Fly {
+        /// A built-in scenario (see `schuler scenarios`) or a scenario file (TOML).
+        #[arg(default_value = "london-amsterdam")]
+        scenario: String,
+        /// Output folder; default: out/<scenario name>.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// IMU grade: ideal, seed, navigation, tactical, consumer or custom.
+        #[arg(long, value_name = "GRADE")]
+        imu: Option<String>,
+        /// Seed of the IMU errors, the initial errors and the noise (Integer).
+        #[arg(long, value_name = "N", allow_negative_numbers = true)]
+        seed: Option<i64>,
+        /// Communication step (s); default 0.01.
+        #[arg(long, value_name = "H", allow_negative_numbers = true)]
+        step: Option<f64>,
+        /// Stop time (s); default: the truth's default experiment (3600 s).
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        stop_time: Option<f64>,
+        /// Time between rows (s), a multiple of the step; default 1 s.
+        #[arg(long, value_name = "DT", allow_negative_numbers = true)]
+        output_interval: Option<f64>,
+        /// gauss-seidel (default) or jacobi.
+        #[arg(long)]
+        algorithm: Option<Algorithm>,
+        /// No progress bar and no closing summary.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// List the built-in scenarios of `schuler fly`.
+    Scenarios,
 }
 
 /// Prints the FMUs' log messages to standard error (errors and warnings always, the rest
@@ -118,6 +153,69 @@ fn install_logger(verbose: bool) {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Fly {
+            scenario,
+            out,
+            imu,
+            seed,
+            step,
+            stop_time,
+            output_interval,
+            algorithm,
+            quiet,
+        } => {
+            install_logger(false);
+            let mut s = FlyScenario::load(&scenario)?;
+            s.apply(&Overrides {
+                imu,
+                seed,
+                step,
+                stop_time,
+                output_interval,
+                algorithm,
+            });
+            let flight = s.prepare()?;
+            let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&flight.name));
+            let flown = fly::fly(&flight, &dir, fly::progress_wanted(quiet))?;
+            let s = &flown.summary;
+            if !quiet {
+                print!("{}", fly::closing_lines(&flown));
+            }
+            if !s.completed {
+                anyhow::bail!(
+                    "{} (the {} rows up to t = {} s are in {}; summary.json says \"completed\": false)",
+                    s.error.as_deref().unwrap_or("the run stopped"),
+                    s.rows,
+                    s.end_time,
+                    flown.csv.display()
+                );
+            }
+        }
+        Command::Scenarios => {
+            let mut lines: Vec<(String, String)> = flight::BUILT_IN
+                .iter()
+                .map(|(n, d)| (n.to_string(), d.to_string()))
+                .collect();
+            // The scenario files of the current folder's scenarios/, when there is one.
+            let mut files: Vec<PathBuf> = std::fs::read_dir("scenarios")
+                .into_iter()
+                .flatten()
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                .collect();
+            files.sort();
+            for f in files {
+                let text = std::fs::read_to_string(&f).unwrap_or_default();
+                if let Ok(s) = FlyScenario::parse(&f, &text) {
+                    lines.push((f.display().to_string(), s.description.unwrap_or_default()));
+                }
+            }
+            let width = lines.iter().map(|(n, _)| n.len()).max().unwrap_or(0);
+            for (name, description) in lines {
+                println!("{name:<width$}  {description}");
+            }
+        }
         Command::Run {
             fmus,
             connections,

@@ -1,0 +1,409 @@
+//! The figures of a flight (the seed's figures 11–18, rebuilt from the run, plus the ground
+//! track and the errors inside their predicted envelopes) and the one-page HTML report.
+
+use std::fmt::Write;
+
+use crate::fly::{NM, Recorded, Summary};
+use crate::plot::{Band, Figure, Line, PALETTE, Panel, escape};
+
+/// Every plot file a flight writes, in report order.
+pub const PLOT_FILES: &[&str] = &[
+    "lat_lon.svg",
+    "altitude.svg",
+    "lat_lon_rates.svg",
+    "nav_frame_rates.svg",
+    "body_rates.svg",
+    "specific_force.svg",
+    "ground_track.svg",
+    "position_error.svg",
+    "horizontal_error.svg",
+];
+
+/// What each figure shows, for the report.
+fn caption(file: &str) -> &'static str {
+    match file {
+        "lat_lon.svg" => {
+            "Latitude and longitude against time, true and as the INS computes them (seed \
+             figures 11 and 15; figure 18 for the London–Glasgow flight)."
+        }
+        "altitude.svg" => {
+            "Height above the WGS-84 ellipsoid, true and INS (seed figures 12 and 16); the \
+             INS's vertical channel is held by the baro loop."
+        }
+        "lat_lon_rates.svg" => {
+            "Rates of change of latitude and longitude along the true flight (seed figure 13): \
+             dlat/dt = v_N/(R_N+h), dlon/dt = v_E/((R_E+h) cos lat)."
+        }
+        "nav_frame_rates.svg" => {
+            "Angular rate of the NED frame with respect to inertial space, earth rate plus \
+             transport rate, resolved in NED (seed figure 14)."
+        }
+        "body_rates.svg" => {
+            "Body angular rate with respect to inertial space: true, and as the gyros measure \
+             it over the last step (seed figures 14 and 17)."
+        }
+        "specific_force.svg" => {
+            "Specific force in the body frame: true, and as the accelerometers measure it over \
+             the last step."
+        }
+        "ground_track.svg" => "Ground track: longitude against latitude, true and INS.",
+        "position_error.svg" => {
+            "INS position error (INS minus truth) north, east and down, with the ±1σ and ±3σ \
+             envelopes the INS's error covariance predicts."
+        }
+        "horizontal_error.svg" => {
+            "Horizontal position error against time, with the predicted √(σN²+σE²) and three \
+             times it."
+        }
+        _ => "",
+    }
+}
+
+const TRUE: &str = PALETTE[0];
+const INS: &str = PALETTE[1];
+
+fn deg(v: Vec<f64>) -> Vec<f64> {
+    v.into_iter().map(f64::to_degrees).collect()
+}
+
+/// Measured values describe the step that ended at a row: the first row has none.
+fn from_second(mut v: Vec<f64>) -> Vec<f64> {
+    if let Some(x) = v.first_mut() {
+        *x = f64::NAN;
+    }
+    v
+}
+
+/// The figures, by file name; a figure whose columns are missing is left out.
+pub fn figures(r: &Recorded) -> Vec<(&'static str, Figure)> {
+    let Some(t) = r.column("time") else {
+        return Vec::new();
+    };
+    let col = |n: &str| r.column(n);
+    let time = "time (s)";
+    let mut out = Vec::new();
+    let pair = |label: &str, truth: &str, ins: &str, f: &dyn Fn(Vec<f64>) -> Vec<f64>| {
+        let mut p = Panel::new(label);
+        if let Some(v) = col(truth) {
+            p = p.line(Line::new("true", t.clone(), f(v)).color(TRUE));
+        }
+        if let Some(v) = col(ins) {
+            p = p.line(Line::new("INS", t.clone(), f(v)).color(INS).dashed());
+        }
+        p
+    };
+    let id = |v: Vec<f64>| v;
+
+    out.push((
+        "lat_lon.svg",
+        Figure::new("Latitude and longitude", time)
+            .panel(pair("latitude (deg)", "truth.lat", "ins.lat", &deg))
+            .panel(pair("longitude (deg)", "truth.lon", "ins.lon", &deg)),
+    ));
+    out.push((
+        "altitude.svg",
+        Figure::new("Altitude", time).panel(pair("height (m)", "truth.alt", "ins.alt", &id)),
+    ));
+    if let (Some(lat_rate), Some(lon_rate)) = (col("truth.lat_rate"), col("truth.lon_rate")) {
+        out.push((
+            "lat_lon_rates.svg",
+            Figure::new("Rates of change of latitude and longitude", time)
+                .panel(
+                    Panel::new("dlat/dt (rad/s)")
+                        .line(Line::new("latitude rate", t.clone(), lat_rate).color(TRUE)),
+                )
+                .panel(
+                    Panel::new("dlon/dt (rad/s)")
+                        .line(Line::new("longitude rate", t.clone(), lon_rate).color(PALETTE[2])),
+                ),
+        ));
+    }
+    let mut nav = Panel::new("ω_in (rad/s)");
+    for (name, label, c) in [
+        ("truth.w_in_n", "north", PALETTE[0]),
+        ("truth.w_in_e", "east", PALETTE[1]),
+        ("truth.w_in_d", "down", PALETTE[2]),
+    ] {
+        if let Some(v) = col(name) {
+            nav = nav.line(Line::new(label, t.clone(), v).color(c));
+        }
+    }
+    if !nav.lines.is_empty() {
+        out.push((
+            "nav_frame_rates.svg",
+            Figure::new("Angular rate of the NED frame w.r.t. inertial space", time).panel(nav),
+        ));
+    }
+    let measured = |title: &str, unit: &str, truth: &str, meas: &str| {
+        let mut f = Figure::new(title, time);
+        for axis in ["x", "y", "z"] {
+            let mut p = Panel::new(format!("{axis} ({unit})"));
+            if let Some(v) = col(&format!("ins.{meas}_{axis}")) {
+                p = p.line(Line::new("measured", t.clone(), from_second(v)).color(INS));
+            }
+            if let Some(v) = col(&format!("truth.{truth}_{axis}")) {
+                p = p.line(Line::new("true", t.clone(), v).color(TRUE));
+            }
+            if !p.lines.is_empty() {
+                f = f.panel(p);
+            }
+        }
+        f
+    };
+    out.push((
+        "body_rates.svg",
+        measured(
+            "Body angular rate, true and measured",
+            "rad/s",
+            "w",
+            "w_meas",
+        ),
+    ));
+    out.push((
+        "specific_force.svg",
+        measured("Specific force, true and measured", "m/s²", "f", "f_meas"),
+    ));
+    let mut track = Figure::new("Ground track", "longitude (deg)");
+    let mut p = Panel::new("latitude (deg)");
+    for (who, label, c, dashed) in [("truth", "true", TRUE, false), ("ins", "INS", INS, true)] {
+        if let (Some(lat), Some(lon)) = (col(&format!("{who}.lat")), col(&format!("{who}.lon"))) {
+            let l = Line::new(label, deg(lon), deg(lat)).color(c);
+            p = p.line(if dashed { l.dashed() } else { l });
+        }
+    }
+    track.panel_height = 420.0;
+    out.push(("ground_track.svg", track.panel(p)));
+
+    let mut errors = Figure::new("INS position error and predicted envelope", time);
+    for (axis, sigma) in [
+        ("north", "ins.sigma_north"),
+        ("east", "ins.sigma_east"),
+        ("down", "ins.sigma_down"),
+    ] {
+        let Some(e) = col(&format!("err.{axis}")) else {
+            continue;
+        };
+        let mut p = Panel::new(format!("{axis} error (m)"));
+        if let Some(s) = col(sigma) {
+            let scaled = |k: f64| -> (Vec<f64>, Vec<f64>) {
+                (
+                    s.iter().map(|x| -k * x).collect(),
+                    s.iter().map(|x| k * x).collect(),
+                )
+            };
+            let (lo3, hi3) = scaled(3.0);
+            let (lo1, hi1) = scaled(1.0);
+            p = p
+                .band(Band::new("±3σ predicted", t.clone(), lo3, hi3).color(PALETTE[5], 0.18))
+                .band(Band::new("±1σ predicted", t.clone(), lo1, hi1).color(PALETTE[0], 0.28));
+        }
+        errors = errors.panel(p.line(Line::new("INS − true", t.clone(), e).color(INS)));
+    }
+    if !errors.panels.is_empty() {
+        out.push(("position_error.svg", errors));
+    }
+    if let Some(h) = col("err.horizontal") {
+        let mut p = Panel::new("horizontal error (m)")
+            .line(Line::new("INS − true", t.clone(), h).color(INS));
+        if let (Some(n), Some(e)) = (col("ins.sigma_north"), col("ins.sigma_east")) {
+            let s: Vec<f64> = n.iter().zip(&e).map(|(a, b)| a.hypot(*b)).collect();
+            let s3: Vec<f64> = s.iter().map(|x| 3.0 * x).collect();
+            p = p
+                .line(
+                    Line::new("predicted √(σN²+σE²)", t.clone(), s)
+                        .color(PALETTE[0])
+                        .dashed(),
+                )
+                .line(
+                    Line::new("3 × predicted", t.clone(), s3)
+                        .color(PALETTE[5])
+                        .dashed(),
+                );
+        }
+        out.push((
+            "horizontal_error.svg",
+            Figure::new("Horizontal position error", time).panel(p),
+        ));
+    }
+    out
+}
+
+/// A number for people: four significant digits, plain where that reads well.
+pub fn human(x: f64) -> String {
+    if !x.is_finite() {
+        return "–".to_owned();
+    }
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    let a = x.abs();
+    if !(1e-3..1e7).contains(&a) {
+        return format!("{x:.3e}");
+    }
+    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+    format!("{x:.digits$}")
+}
+
+const CSS: &str = "
+body { font-family: Helvetica, Arial, sans-serif; max-width: 900px; margin: 2em auto;
+       padding: 0 1em; color: #222; line-height: 1.4; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+.desc { color: #555; margin-top: 0; }
+.status { padding: 0.6em 1em; border-radius: 4px; margin: 1em 0; font-weight: bold; }
+.ok { background: #e6f4ea; border: 1px solid #8cc79f; }
+.failed { background: #fdecea; border: 1px solid #e6a19a; }
+table { border-collapse: collapse; margin: 1em 0; }
+td, th { border-bottom: 1px solid #ddd; padding: 0.3em 1.2em 0.3em 0.4em; text-align: left;
+         vertical-align: top; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; }
+figure { margin: 2em 0; }
+figure img { width: 100%; height: auto; border: 1px solid #eee; }
+figcaption { color: #444; font-size: 0.92em; margin-top: 0.4em; }
+.foot { color: #777; font-size: 0.85em; margin-top: 3em; }
+";
+
+/// The report: the summary table and every figure, linked by relative path.
+pub fn html(s: &Summary, figures: &[(&str, Figure)]) -> String {
+    let mut h = String::new();
+    let title = format!("Schuler flight: {}", s.scenario);
+    let _ = writeln!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>",
+        escape(&title)
+    );
+    let _ = writeln!(h, "<h1>{}</h1>", escape(&title));
+    if let Some(d) = &s.description {
+        let _ = writeln!(h, "<p class=\"desc\">{}</p>", escape(d));
+    }
+    if s.completed {
+        let _ = writeln!(
+            h,
+            "<div class=\"status ok\">Completed: {} s flown in {} steps of {} s.</div>",
+            human(s.end_time),
+            s.steps,
+            s.step
+        );
+    } else {
+        let _ = writeln!(
+            h,
+            "<div class=\"status failed\">Incomplete: the run stopped at t = {} s of {} s: {}. \
+             The table and figures show the rows up to there.</div>",
+            human(s.end_time),
+            human(s.stop_time),
+            escape(s.error.as_deref().unwrap_or("unknown error"))
+        );
+    }
+    let rows: Vec<(&str, String)> = vec![
+        ("IMU grade", s.grade.clone()),
+        ("seed", s.seed.to_string()),
+        ("algorithm", s.algorithm.clone()),
+        ("communication step", format!("{} s", s.step)),
+        ("output interval", format!("{} s", s.output_interval)),
+        ("stop time", format!("{} s", human(s.stop_time))),
+        ("end time", format!("{} s", human(s.end_time))),
+        ("steps", s.steps.to_string()),
+        (
+            "final horizontal error",
+            format!(
+                "{} m = {} NM",
+                human(s.final_error[3]),
+                human(s.final_error[3] / NM)
+            ),
+        ),
+        (
+            "maximum horizontal error",
+            format!(
+                "{} m = {} NM (at t = {} s)",
+                human(s.max_horizontal_error),
+                human(s.max_horizontal_error / NM),
+                human(s.max_horizontal_error_time)
+            ),
+        ),
+        (
+            "drift rate",
+            format!("{} NM/h", s.drift_rate().map_or("–".into(), human)),
+        ),
+        (
+            "final error north / east / down",
+            format!(
+                "{} / {} / {} m",
+                human(s.final_error[0]),
+                human(s.final_error[1]),
+                human(s.final_error[2])
+            ),
+        ),
+        (
+            "final predicted 1σ north / east / down",
+            format!(
+                "{} / {} / {} m",
+                human(s.final_sigma[0]),
+                human(s.final_sigma[1]),
+                human(s.final_sigma[2])
+            ),
+        ),
+        ("wall time", format!("{} s", human(s.wall_time))),
+        (
+            "coupled steps per second",
+            s.steps_per_second().map_or("–".into(), human),
+        ),
+    ];
+    h.push_str("<table>\n");
+    for (k, v) in rows {
+        let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
+    }
+    h.push_str("</table>\n");
+    for (file, figure) in figures {
+        let _ = writeln!(
+            h,
+            "<figure id=\"{id}\"><img src=\"plots/{file}\" alt=\"{alt}\" width=\"{w}\" \
+             height=\"{ht}\"><figcaption>{cap}</figcaption></figure>",
+            id = file.trim_end_matches(".svg"),
+            alt = escape(&figure.title),
+            w = figure.width,
+            ht = figure.height(),
+            cap = escape(caption(file))
+        );
+    }
+    let _ = writeln!(
+        h,
+        "<p class=\"foot\">Data: <a href=\"trajectory.csv\">trajectory.csv</a> (every output \
+         at every output interval), <a href=\"summary.json\">summary.json</a>. Made by schuler \
+         {}.</p>\n</body>\n</html>",
+        env!("CARGO_PKG_VERSION")
+    );
+    h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_well() {
+        assert_eq!(human(1234.5678), "1235");
+        assert_eq!(human(0.012345), "0.01235");
+        assert_eq!(human(3.0), "3.000");
+        assert_eq!(human(1.5e-9), "1.500e-9");
+        assert_eq!(human(f64::NAN), "–");
+    }
+
+    #[test]
+    fn every_figure_has_a_file_name_listed_and_a_caption() {
+        let mut r = Recorded {
+            columns: ["time", "truth.lat", "ins.lat", "err.north"]
+                .map(String::from)
+                .to_vec(),
+            rows: vec![vec![0.0, 0.9, 0.9, 0.0], vec![1.0, 0.9, 0.9, 1.0]],
+        };
+        let f = figures(&r);
+        assert!(
+            f.iter()
+                .all(|(n, _)| PLOT_FILES.contains(n) && !caption(n).is_empty())
+        );
+        r.rows.clear();
+        for (_, fig) in figures(&r) {
+            assert!(fig.svg().ends_with("</svg>\n"));
+        }
+    }
+}

@@ -1,0 +1,377 @@
+//! `schuler fly` as a user runs it: the files it writes, the errors it reports for bad input
+//! (one line, non-zero exit, nothing written), and a run an FMU stops (rows kept, summary
+//! saying so).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+use runner::flight::{self, FlyScenario, FmuSource, Overrides};
+use runner::report::PLOT_FILES;
+use serde_json::Value;
+
+/// The folder `fly` takes its FMUs from by default (`target/fmu`), made fresh once per test
+/// binary from the libraries built with it, so that the CLI finds them up to date and no two
+/// tests export at the same time.
+fn fmu_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let exe = Path::new(env!("CARGO_BIN_EXE_schuler"));
+        let dir = exe.parent().unwrap().parent().unwrap().join("fmu");
+        for id in ["truth", "ins"] {
+            flight::shipped_fmu(id, &dir).unwrap();
+        }
+        dir
+    })
+}
+
+fn fmu(id: &str) -> String {
+    fmu_dir().join(format!("{id}.fmu")).display().to_string()
+}
+
+fn schuler(args: &[&str], cwd: &Path) -> Output {
+    fmu_dir();
+    Command::new(env!("CARGO_BIN_EXE_schuler"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+fn stderr(p: &Output) -> String {
+    String::from_utf8_lossy(&p.stderr).into_owned()
+}
+
+/// A scenario file over the test's FMUs, with more TOML after the `[fmus]` table.
+fn scenario(dir: &Path, name: &str, head: &str, tail: &str) -> PathBuf {
+    let path = dir.join(name);
+    let text = format!(
+        "{head}\n[fmus]\ntruth = \"{}\"\nins = \"{}\"\n{tail}",
+        fmu("truth"),
+        fmu("ins")
+    );
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+struct Csv {
+    header: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+fn read_csv(path: &Path) -> Csv {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    Csv { header, rows }
+}
+
+impl Csv {
+    fn column(&self, name: &str) -> Vec<f64> {
+        let i = self
+            .header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no column {name}"));
+        self.rows.iter().map(|r| r[i]).collect()
+    }
+}
+
+fn summary(dir: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn an_ideal_imu_flies_the_default_scenario_without_error_and_writes_every_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = schuler(
+        &["fly", "--stop-time", "60", "--imu", "ideal", "--quiet"],
+        tmp.path(),
+    );
+    assert!(p.status.success(), "{}", stderr(&p));
+    // No terminal: no progress bar; --quiet: no closing lines.
+    assert_eq!(stderr(&p), "");
+    assert!(p.stdout.is_empty());
+    let dir = tmp.path().join("out/london-amsterdam");
+    let csv = read_csv(&dir.join("trajectory.csv"));
+    let truth = runner::fmu::Fmu::open(Path::new(&fmu("truth"))).unwrap();
+    let ins = runner::fmu::Fmu::open(Path::new(&fmu("ins"))).unwrap();
+    let mut want = vec!["time".to_owned()];
+    want.extend(truth.outputs().iter().map(|v| format!("truth.{}", v.name)));
+    want.extend(ins.outputs().iter().map(|v| format!("ins.{}", v.name)));
+    want.extend(["err.north", "err.east", "err.down", "err.horizontal"].map(String::from));
+    assert_eq!(csv.header, want);
+    assert_eq!(csv.rows.len(), 61);
+    assert_eq!(
+        csv.column("time"),
+        (0..=60).map(f64::from).collect::<Vec<_>>()
+    );
+    for (t, e) in csv.column("time").iter().zip(csv.column("err.horizontal")) {
+        assert!((0.0..=0.01).contains(&e), "err.horizontal {e} m at t = {t}");
+    }
+    // The truth really flew: about 60 s × 98.4 m/s.
+    let lat = csv.column("truth.lat");
+    let lon = csv.column("truth.lon");
+    let moved = runner::fly::position_error([lat[0], lon[0], 1e4], [lat[60], lon[60], 1e4])[3];
+    assert!(
+        (moved - 60.0 * 26.78f64.hypot(94.69)).abs() < 1.0,
+        "{moved}"
+    );
+
+    let s = summary(&dir);
+    assert_eq!(s["completed"], Value::Bool(true));
+    assert!(s.get("error").is_none());
+    assert_eq!(s["scenario"], "london-amsterdam");
+    assert_eq!(s["grade"], "ideal");
+    assert_eq!(s["seed"], 1);
+    assert_eq!(s["step"], 0.01);
+    assert_eq!(s["steps"], 6000);
+    assert_eq!(s["stop_time"], 60.0);
+    let final_m = s["final_horizontal_error_m"].as_f64().unwrap();
+    assert!(final_m <= 0.01, "{final_m}");
+    assert_eq!(
+        s["final_horizontal_error_nm"].as_f64().unwrap(),
+        final_m / 1852.0
+    );
+    assert!(s["max_horizontal_error_m"].as_f64().unwrap() >= final_m);
+    let drift = s["drift_rate_nm_per_h"].as_f64().unwrap();
+    assert!((drift - final_m / 1852.0 * 60.0).abs() <= 1e-12 * drift.abs().max(1e-300));
+    for k in ["north", "east", "down"] {
+        assert!(s["final_sigma_m"][k].is_number(), "{k}");
+    }
+    assert!(s["wall_time_s"].as_f64().unwrap() > 0.0);
+    assert!(s["steps_per_second"].as_f64().unwrap() > 0.0);
+
+    let report = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    for file in PLOT_FILES {
+        let svg = std::fs::read_to_string(dir.join("plots").join(file)).unwrap();
+        assert!(
+            svg.starts_with("<svg ") && svg.trim_end().ends_with("</svg>"),
+            "{file}"
+        );
+        assert!(svg.contains("<title>"), "{file}");
+        assert!(report.contains(&format!("src=\"plots/{file}\"")), "{file}");
+    }
+    assert!(report.contains("Completed"));
+}
+
+#[test]
+fn bad_input_is_one_line_a_non_zero_exit_and_no_output() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    std::fs::write(
+        d.join("syntax.toml"),
+        "name = \"x\"\nimu = \"ideal\"\nstep 0.01\n",
+    )
+    .unwrap();
+    scenario(
+        d,
+        "variable.toml",
+        "",
+        "[[connection]]\nfrom = \"truth.latt\"\nto = \"ins.lat0\"\nkind = \"parameter\"\n",
+    );
+    std::fs::write(
+        d.join("missing.toml"),
+        format!(
+            "[fmus]\ntruth = \"{}\"\nins = \"no/such/ins.fmu\"\n",
+            fmu("truth")
+        ),
+    )
+    .unwrap();
+    scenario(d, "grade.toml", "", "[ins]\nimu_grade = \"tactcal\"\n");
+    scenario(d, "type.toml", "", "[ins]\nseed = 2.5\n");
+    scenario(d, "unknown.toml", "", "[ins]\nbaro_nose = 1.0\n");
+    let cases: &[(&[&str], &str)] = &[
+        (&["fly", "syntax.toml"], "syntax.toml:3:"),
+        (
+            &["fly", "variable.toml"],
+            "unknown variable \"latt\" (did you mean lat",
+        ),
+        (&["fly", "missing.toml"], "no/such/ins.fmu not found"),
+        (
+            &["fly", "grade.toml"],
+            "grade.toml:6:13: unknown IMU grade \"tactcal\"",
+        ),
+        (
+            &["fly", "type.toml"],
+            "type.toml:6:8: ins.seed is Integer, not a float",
+        ),
+        (
+            &["fly", "unknown.toml"],
+            "unknown variable \"baro_nose\" (did you mean baro_noise",
+        ),
+        (&["fly", "--step", "0"], "step must be > 0, got 0"),
+        (&["fly", "--step", "-0.01"], "step must be > 0, got -0.01"),
+        (
+            &["fly", "--imu", "perfect"],
+            "unknown IMU grade \"perfect\" (",
+        ),
+        (&["fly", "--imu", "tactcal"], "did you mean tactical?"),
+        (&["fly", "london-glasgo"], "did you mean london-glasgow?"),
+        (
+            &["fly", "nothere.toml"],
+            "scenario file nothere.toml not found",
+        ),
+        (
+            &["fly", "--step", "0.01", "--output-interval", "0.015"],
+            "not an integer multiple of the step",
+        ),
+        (&["fly", "--stop-time", "0"], "stop_time must be > 0"),
+    ];
+    for (args, want) in cases {
+        let mut args = args.to_vec();
+        args.extend(["--out", "result"]);
+        let p = schuler(&args, d);
+        let err = stderr(&p);
+        assert!(!p.status.success(), "{args:?} accepted");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{args:?}: {err}");
+        assert!(err.contains(want), "{args:?}: {err:?} lacks {want:?}");
+        assert!(!d.join("result").exists(), "{args:?} wrote output");
+    }
+    // Every grade names a setting the INS knows.
+    let ins = runner::fmu::Fmu::open(Path::new(&fmu("ins"))).unwrap();
+    let described = ins
+        .variable("imu_grade")
+        .unwrap()
+        .description
+        .clone()
+        .unwrap();
+    for g in flight::IMU_GRADES {
+        assert!(described.contains(g), "{g} not in \"{described}\"");
+    }
+}
+
+#[test]
+fn a_run_past_the_mission_end_keeps_its_rows_and_says_it_did_not_complete() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    // A stale summary of an earlier, complete run must not survive.
+    std::fs::create_dir_all(d.join("out/past")).unwrap();
+    std::fs::write(d.join("out/past/summary.json"), "{\"completed\": true}").unwrap();
+    let file = scenario(d, "past.toml", "imu = \"navigation\"\nseed = 4", "");
+    let p = schuler(
+        &[
+            "fly",
+            file.to_str().unwrap(),
+            "--stop-time",
+            "3700",
+            "--step",
+            "0.5",
+        ],
+        d,
+    );
+    assert!(!p.status.success());
+    let err = stderr(&p);
+    let last = err.lines().last().unwrap();
+    assert!(
+        last.starts_with("error: truth: fmi2DoStep at t = 3600 (step 0.5) returned Error"),
+        "{err}"
+    );
+    assert!(last.contains("\"completed\": false"), "{err}");
+    let dir = d.join("out/past");
+    let csv = read_csv(&dir.join("trajectory.csv"));
+    assert_eq!(csv.rows.len(), 3601);
+    assert_eq!(*csv.column("time").last().unwrap(), 3600.0);
+    let s = summary(&dir);
+    assert_eq!(s["completed"], Value::Bool(false));
+    assert!(
+        s["error"]
+            .as_str()
+            .unwrap()
+            .contains("fmi2DoStep at t = 3600"),
+        "{s}"
+    );
+    assert_eq!(s["end_time"], 3600.0);
+    assert_eq!(s["stop_time"], 3700.0);
+    assert_eq!(s["steps"], 7200);
+    assert_eq!(s["rows"], 3601);
+    assert_eq!(s["grade"], "navigation");
+    assert_eq!(s["seed"], 4);
+    let h = csv.column("err.horizontal");
+    // serde_json reads floats back to within an ulp (no float_roundtrip feature).
+    let final_m = s["final_horizontal_error_m"].as_f64().unwrap();
+    assert!((final_m - h[3600]).abs() <= 1e-15 * h[3600]);
+    assert!(h[3600] > 10.0, "a navigation IMU drifts: {}", h[3600]);
+    let report = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(report.contains("Incomplete"));
+    // The closing lines still tell what was flown.
+    assert!(String::from_utf8_lossy(&p.stdout).contains("3600 s in 7200 steps"));
+}
+
+#[test]
+fn a_setup_the_fmus_refuse_at_initialization_writes_nothing() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    std::fs::write(
+        d.join("bad-mission.toml"),
+        "[start]\nlat = 0.1\nlon = = 2\n",
+    )
+    .unwrap();
+    let file = scenario(d, "refused.toml", "mission = \"bad-mission.toml\"", "");
+    let p = schuler(&["fly", file.to_str().unwrap(), "--out", "result"], d);
+    assert!(!p.status.success());
+    let err = stderr(&p);
+    // The FMU's own message, then the error.
+    assert!(err.contains("bad-mission.toml: line 3, column"), "{err}");
+    assert!(
+        err.lines()
+            .last()
+            .unwrap()
+            .starts_with("error: truth: fmi2ExitInitializationMode at t = 0 returned Error"),
+        "{err}"
+    );
+    assert!(!d.join("result").exists());
+}
+
+#[test]
+fn the_example_scenarios_fly() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 2, "{files:?}");
+    let tmp = tempfile::tempdir().unwrap();
+    for file in files {
+        let text = std::fs::read_to_string(&file).unwrap();
+        let mut s = FlyScenario::parse(&file, &text).unwrap();
+        assert!(s.description.is_some(), "{}", file.display());
+        for (id, source, _) in &mut s.fmus {
+            assert_eq!(*source, FmuSource::Shipped(id.clone()));
+            *source = FmuSource::File(fmu(id).into());
+        }
+        // The whole mission at a coarse step: its stop time must be the mission's end.
+        s.apply(&Overrides {
+            step: Some(0.5),
+            output_interval: Some(10.0),
+            ..Overrides::default()
+        });
+        let flight = s.prepare().unwrap();
+        let flown = runner::fly::fly(&flight, &tmp.path().join(&flight.name), false).unwrap();
+        let sum = &flown.summary;
+        assert!(sum.completed, "{}: {:?}", file.display(), sum.error);
+        assert_eq!(sum.end_time, flight.options.stop_time);
+        assert!(sum.final_error[3].is_finite() && sum.final_sigma[0] > 0.0);
+    }
+}
+
+#[test]
+fn scenarios_lists_the_built_ins() {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = schuler(&["scenarios"], tmp.path());
+    assert!(p.status.success());
+    let out = String::from_utf8_lossy(&p.stdout);
+    for (name, _) in flight::BUILT_IN {
+        assert_eq!(
+            out.lines().filter(|l| l.starts_with(name)).count(),
+            1,
+            "{out}"
+        );
+    }
+}
