@@ -71,7 +71,7 @@ fn a_manoeuvring_flight_gives_the_same_outputs_at_0_01_s_and_10_s_steps() {
         [[leg]]
         type = "turn"
         bank_deg = -30
-        heading_change_deg = 135
+        heading_change_deg = -135
         [[leg]]
         type = "climb"
         rate = 15
