@@ -119,6 +119,7 @@ impl<M: Model> Instance<M> {
         category != 0 || (self.logging_on && self.categories[0])
     }
 
+    #[inline]
     pub fn check(&self, function: &str, allowed: impl Into<Mask>) -> Result<()> {
         if allowed.into().allows(self.core.state) {
             Ok(())
@@ -240,6 +241,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    #[inline]
     fn var(&self, function: &str, vr: u32, ty: VarType) -> Result<&'static Var> {
         let table = M::VARIABLES;
         let var = table.get(vr as usize).ok_or_else(|| {
@@ -260,6 +262,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Outputs read during initialization are computed from the parameters set so far.
+    #[inline]
     fn prepare_get(&mut self, function: &str, vrs: &[u32], ty: VarType) -> Result<()> {
         self.check(function, state::get_values())?;
         let mut needs_model = false;
@@ -306,6 +309,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `vr` may be written now; the value checks come from the caller.
+    #[inline]
     fn settable(&self, function: &str, vr: u32, ty: VarType) -> Result<&'static Var> {
         let var = self.var(function, vr, ty)?;
         let ok = match self.core.state {
@@ -440,6 +444,7 @@ impl<M: Model> Instance<M> {
     }
 }
 
+#[inline]
 fn check_real(var: &Var, v: f64) -> std::result::Result<(), String> {
     if !v.is_finite() {
         return Err(format!("value {v} is not a finite number"));

@@ -188,6 +188,7 @@ impl Var {
     }
 
     /// FMI 2.0.4 §4.2.4: which variables `fmi2SetXXX` may write in a state.
+    #[inline]
     pub(crate) fn settable_before_init(&self) -> bool {
         let initial = self.initial.or(model_description::default_initial(
             self.causality,
@@ -197,6 +198,7 @@ impl Var {
             && (matches!(initial, Some(Initial::Exact | Initial::Approx))
                 || self.causality == Causality::Input)
     }
+    #[inline]
     pub(crate) fn settable_after_init(&self) -> bool {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)

@@ -211,13 +211,31 @@ impl Position {
     /// docs; Titterton & Weston §3.5; Savage's curvature-matrix form). Equals
     /// `c_nwᵀ [ω_en,N, ω_en,E, 0]ᵀ` of Groves eq. 5.44.
     pub fn transport_rate_w(&self, v_w: &Vector3<f64>) -> Vector3<f64> {
+        self.transport().rate(v_w)
+    }
+
+    /// The position-dependent part of [`Self::transport_rate_w`], which is linear in the
+    /// velocity: computed once, applied to several velocities.
+    pub fn transport(&self) -> Transport {
         let (rn, re) = self.radii();
-        let rho_e = 1.0 / (re + self.h);
-        let kappa = E2 * rn / ((1.0 - E2) * (rn + self.h) * (re + self.h));
-        let u = Vector2::new(self.c_ew[(2, 0)], self.c_ew[(2, 1)]);
-        let vh = Vector2::new(v_w.x, v_w.y);
-        let m = rho_e * vh + kappa * u.dot(&vh) * u;
-        Vector3::new(m.y, -m.x, 0.0)
+        Transport {
+            rho_e: 1.0 / (re + self.h),
+            kappa: E2 * rn / ((1.0 - E2) * (rn + self.h) * (re + self.h)),
+            u: Vector2::new(self.c_ew[(2, 0)], self.c_ew[(2, 1)]),
+        }
+    }
+
+    /// As [`Self::step`] without re-orthonormalizing `c_ew`: for callers that do it
+    /// every few steps ([`Self::orthonormalize`]), since one rotation adds only rounding.
+    pub fn rotate(&mut self, theta_ew_w: &Vector3<f64>, delta_h: f64) {
+        self.c_ew *= dcm_from_rotvec(theta_ew_w);
+        self.h += delta_h;
+    }
+
+    /// One Newton–Schulz correction of `c_ew` towards the nearest rotation.
+    pub fn orthonormalize(&mut self) {
+        let c = self.c_ew;
+        self.c_ew = c - 0.5 * c * (c.transpose() * c - Matrix3::identity());
     }
 
     /// `ω_iw^w = ω_ie^w + ω_ew^w`, rad/s: the inertial rotation rate of the
@@ -256,10 +274,9 @@ impl Position {
     /// re-orthonormalized. The accuracy of the step is that of `θ`: e.g.
     /// `θ = ω(t + dt/2) dt` is second order. Pole-safe.
     pub fn step(&mut self, theta_ew_w: &Vector3<f64>, delta_h: f64) {
-        let c = self.c_ew * dcm_from_rotvec(theta_ew_w);
+        self.rotate(theta_ew_w, delta_h);
         // One Newton–Schulz correction keeps an already orthonormal matrix so to rounding.
-        self.c_ew = c - 0.5 * c * (c.transpose() * c - Matrix3::identity());
-        self.h += delta_h;
+        self.orthonormalize();
     }
 
     /// Advances the position by `dt` seconds with classical 4th-order
@@ -304,6 +321,25 @@ impl Position {
             c_ew: orthonormalize(&(self.c_ew + k * (c1 + 2.0 * c2 + 2.0 * c3 + c4))),
             h: self.h + k * (h1 + 2.0 * h2 + 2.0 * h3 + h4),
         }
+    }
+}
+
+/// `ω_ew^w = [m_y, −m_x, 0]`, `m = ρ_E v_h + κ (u·v_h) u` at one position
+/// ([`Position::transport`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Transport {
+    rho_e: f64,
+    kappa: f64,
+    u: Vector2<f64>,
+}
+
+impl Transport {
+    /// `ω_ew^w` for the velocity `v_w`, rad/s.
+    #[inline]
+    pub fn rate(&self, v_w: &Vector3<f64>) -> Vector3<f64> {
+        let vh = Vector2::new(v_w.x, v_w.y);
+        let m = self.rho_e * vh + self.kappa * self.u.dot(&vh) * self.u;
+        Vector3::new(m.y, -m.x, 0.0)
     }
 }
 

@@ -36,7 +36,12 @@ pub struct Strapdown {
     prev: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Velocity change over the previous interval, to extrapolate to mid-interval.
     dv_w_prev: Vector3<f64>,
+    updates: u32,
 }
+
+/// Each update adds only rounding to the orthonormality of the position DCM; correcting it
+/// every 16 updates keeps it at rounding level for a small part of the cost.
+const ORTHONORMALIZE_EVERY: u32 = 16;
 
 impl Strapdown {
     /// Aligned at a position with an NED velocity and a 3-2-1 attitude; `w` starts as NED.
@@ -49,6 +54,7 @@ impl Strapdown {
             coning: true,
             prev: None,
             dv_w_prev: Vector3::zeros(),
+            updates: 0,
         }
     }
 
@@ -67,7 +73,8 @@ impl Strapdown {
         // in e, turns in w at −ω_ew (d/dt ω_ie^w = −ω_ew^w × ω_ie^w); radii and gravity
         // change too little over half an interval to matter.
         let v_mid = self.v_w + 0.5 * self.dv_w_prev;
-        let w_ew = self.pos.transport_rate_w(&v_mid);
+        let transport = self.pos.transport();
+        let w_ew = transport.rate(&v_mid);
         let w_ie_start = self.pos.earth_rate_w();
         let w_ie = w_ie_start - 0.5 * dt * w_ew.cross(&w_ie_start);
         let zeta = (w_ie + w_ew) * dt;
@@ -83,8 +90,12 @@ impl Strapdown {
         self.q_wb.renormalize_fast();
 
         let v_mean = 0.5 * (v_old + self.v_w);
-        let theta = self.pos.transport_rate_w(&v_mean) * dt;
-        self.pos.step(&theta, -v_mean.z * dt);
+        self.pos
+            .rotate(&(transport.rate(&v_mean) * dt), -v_mean.z * dt);
+        self.updates = self.updates.wrapping_add(1);
+        if self.updates % ORTHONORMALIZE_EVERY == 0 {
+            self.pos.orthonormalize();
+        }
     }
 
     /// Geodetic position.
