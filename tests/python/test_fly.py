@@ -1,0 +1,184 @@
+"""`schuler fly` against the same flight stepped by a co-simulation master written here.
+
+The Python master below drives two fmpy FMU2Slave instances, truth and ins, through the FMI
+calls the Rust master makes, in the same order: parameters, setupExperiment and
+enterInitializationMode on both; the truth leaves initialization first, its initial
+lat..yaw set the INS's lat0..yaw0 and its outputs the INS's inputs, then the INS leaves; each
+step (Gauss-Seidel) the truth steps, its IMU signals and altitude go to the INS's inputs, and
+the INS steps. Both masters use the same FMU files, so the trajectories must agree to rounding:
+the test checks the coupling (order, timing, which value goes where), not the arithmetic.
+
+The position-error columns are recomputed here from the truth and INS columns with WGS-84 radii
+written independently of the nav crate.
+"""
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+H, STOP, EVERY = 0.01, 60.0, 100  # step, stop time, steps per output row (1 s)
+GRADE, SEED, MISSION = "navigation", 3, "london-amsterdam"
+STATE = ["lat", "lon", "alt", "v_north", "v_east", "v_down", "roll", "pitch", "yaw"]
+IMU = [f"{q}_{a}" for q in ("dtheta", "dvel", "f", "w") for a in "xyz"]
+
+
+class Slave:
+    """One FMU instance with its own unpacked copy; variables by name."""
+
+    def __init__(self, path, name, tmp_path):
+        md = read_model_description(str(path))
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+        self.fmu = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=extract(str(path), unzipdir=str(tmp_path / name)),
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate()
+
+    def vr(self, names):
+        return [self.vars[n].valueReference for n in names]
+
+    def set(self, name, value):
+        kind = self.vars[name].type
+        if kind == "String":
+            self.fmu.setString(self.vr([name]), [value])
+        elif kind == "Integer":
+            self.fmu.setInteger(self.vr([name]), [value])
+        else:
+            self.fmu.setReal(self.vr([name]), [value])
+
+    def get(self, names):
+        return list(self.fmu.getReal(self.vr(names)))
+
+
+def python_master(fmu_dir, tmp_path):
+    truth = Slave(fmu_dir / "truth.fmu", "truth", tmp_path)
+    ins = Slave(fmu_dir / "ins.fmu", "ins", tmp_path)
+    truth.set("mission", MISSION)
+    ins.set("imu_grade", GRADE)
+    ins.set("seed", SEED)
+    for s in (truth, ins):
+        s.fmu.setupExperiment(startTime=0.0, stopTime=STOP)
+        s.fmu.enterInitializationMode()
+    truth.fmu.exitInitializationMode()
+    state = truth.get(STATE)
+    ins.fmu.setReal(ins.vr([f"{n}0" for n in STATE]), state)
+    inputs_from = truth.vr(["alt"] + IMU)
+    inputs_to = ins.vr(["alt_ref"] + IMU)
+    ins.fmu.setReal(inputs_to, truth.fmu.getReal(inputs_from))
+    ins.fmu.exitInitializationMode()
+
+    def row(t):
+        return [t] + truth.get(truth.outputs) + ins.get(ins.outputs)
+
+    rows = [row(0.0)]
+    n = round(STOP / H)
+    t = 0.0
+    for i in range(1, n + 1):
+        t1 = STOP if i == n else i * H
+        truth.fmu.doStep(t, t1 - t)
+        ins.fmu.setReal(inputs_to, truth.fmu.getReal(inputs_from))
+        ins.fmu.doStep(t, t1 - t)
+        t = t1
+        if i % EVERY == 0 or i == n:
+            rows.append(row(t))
+    for s in (truth, ins):
+        s.fmu.terminate()
+        s.fmu.freeInstance()
+    columns = ["time"] + [f"truth.{n}" for n in truth.outputs] + [f"ins.{n}" for n in ins.outputs]
+    return columns, np.array(rows)
+
+
+def fly(schuler, fmu_dir, tmp_path):
+    scenario = tmp_path / "same.toml"
+    scenario.write_text(
+        f'mission = "{MISSION}"\n[fmus]\n'
+        f'truth = "{fmu_dir / "truth.fmu"}"\nins = "{fmu_dir / "ins.fmu"}"\n'
+    )
+    out = tmp_path / "out"
+    p = schuler("fly", scenario, "--imu", GRADE, "--seed", SEED, "--stop-time", STOP,
+                "--step", H, "--out", out, "--quiet")
+    assert p.returncode == 0, p.stderr
+    with open(out / "trajectory.csv", newline="") as f:
+        table = list(csv.reader(f))
+    return table[0], np.array([[float(x) for x in r] for r in table[1:]]), out
+
+
+@pytest.fixture(scope="module")
+def both(fmu_dir, schuler, tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("fly")
+    header, ours, out = fly(schuler, fmu_dir, tmp)
+    columns, theirs = python_master(fmu_dir, tmp)
+    return header, ours, columns, theirs, out
+
+
+def test_schuler_fly_matches_a_python_master(both):
+    header, ours, columns, theirs, _ = both
+    assert header[: len(columns)] == columns
+    assert header[len(columns):] == ["err.north", "err.east", "err.down", "err.horizontal"]
+    assert ours.shape == (61, len(header)) and theirs.shape == (61, len(columns))
+    a, b = ours[:, : len(columns)], theirs
+    # 1e-9 relative to each value, with a floor of 1e-9 times the column's largest magnitude:
+    # a column that passes through zero (longitude here, roll, v_down, the body x rates) is
+    # compared at the scale of its own values there, where a purely relative test would
+    # demand agreement in digits that carry no information.
+    scale = np.max(np.abs(b), axis=0)
+    bad = np.abs(a - b) > 1e-9 * np.abs(b) + 1e-9 * scale
+    assert not bad.any(), [
+        (columns[j], b[i, 0], a[i, j], b[i, j]) for i, j in zip(*np.nonzero(bad))
+    ][:10]
+    # Not a vacuous comparison: the INS has drifted off the truth (about half a metre).
+    drift = np.abs(b[-1, columns.index("ins.lat")] - b[-1, columns.index("truth.lat")])
+    assert drift * 6.4e6 > 0.1
+
+
+def radii(lat):
+    a, f = 6378137.0, 1 / 298.257223563
+    e2 = f * (2 - f)
+    w = 1 - e2 * math.sin(lat) ** 2
+    return a * (1 - e2) / w**1.5, a / math.sqrt(w)
+
+
+def test_the_error_columns_are_ins_minus_truth_in_metres(both):
+    header, ours, _, _, out = both
+    c = {n: ours[:, i] for i, n in enumerate(header)}
+    for k in range(len(ours)):
+        lat, lon, h = c["truth.lat"][k], c["truth.lon"][k], c["truth.alt"][k]
+        r_n, r_e = radii(lat)
+        d_lon = (c["ins.lon"][k] - lon + math.pi) % (2 * math.pi) - math.pi
+        north = (c["ins.lat"][k] - lat) * (r_n + h)
+        east = d_lon * (r_e + h) * math.cos(lat)
+        down = -(c["ins.alt"][k] - h)
+        for name, want in (("north", north), ("east", east), ("down", down),
+                           ("horizontal", math.hypot(north, east))):
+            assert c[f"err.{name}"][k] == pytest.approx(want, rel=1e-9, abs=1e-9), (name, k)
+    s = json.loads((out / "summary.json").read_text())
+    assert s["completed"] is True
+    assert (s["grade"], s["seed"], s["steps"]) == (GRADE, SEED, 6000)
+    assert s["final_horizontal_error_m"] == pytest.approx(c["err.horizontal"][-1], rel=1e-15)
+    assert s["max_horizontal_error_m"] == pytest.approx(max(c["err.horizontal"]), rel=1e-15)
+    assert s["final_horizontal_error_nm"] == pytest.approx(s["final_horizontal_error_m"] / 1852)
+    assert s["drift_rate_nm_per_h"] == pytest.approx(s["final_horizontal_error_nm"] / (60 / 3600))
+    assert s["final_sigma_m"]["north"] == pytest.approx(c["ins.sigma_north"][-1], rel=1e-15)
+
+
+def test_the_plots_are_svg_and_the_report_shows_them(both):
+    import xml.etree.ElementTree as ET
+
+    out = both[4]
+    svgs = sorted((out / "plots").glob("*.svg"))
+    assert len(svgs) == 9
+    for svg in svgs:
+        root = ET.parse(svg).getroot()
+        assert root.tag == "{http://www.w3.org/2000/svg}svg"
+        assert root.find("{http://www.w3.org/2000/svg}title").text
+    report = (out / "report.html").read_text()
+    for svg in svgs:
+        assert f'src="plots/{svg.name}"' in report
