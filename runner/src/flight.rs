@@ -55,6 +55,8 @@
 //! `fly` needs instances named `truth` and `ins` (it compares them); further FMUs may be added,
 //! their outputs are recorded too.
 //!
+//! A file ending in `.ssp` is read as an SSP 1.0 system instead ([`crate::ssp`]).
+//!
 //! Mistakes are reported before anything runs, as one line naming the file, line and column:
 //! TOML syntax, unknown keys, unknown instances or variables, wrong value types, unknown IMU
 //! grades, a step ≤ 0, missing FMU files.
@@ -223,6 +225,11 @@ pub enum FmuSource {
     /// One Schuler ships (`truth`, `ins`): the exported FMU, made fresh when needed.
     Shipped(String),
     File(PathBuf),
+    /// An entry of an SSP archive (`resources/x.fmu`), see [`crate::ssp`].
+    Archive {
+        archive: PathBuf,
+        entry: String,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -357,12 +364,18 @@ impl FlyScenario {
             return Ok(s);
         }
         let path = Path::new(arg);
+        if path.is_file() && path.extension().is_some_and(|x| x == "ssp") {
+            return crate::ssp::load(path);
+        }
         if path.is_file() {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("cannot read the scenario file {arg}"))?;
             return FlyScenario::parse(path, &text);
         }
-        if arg.ends_with(".toml") || arg.contains(std::path::MAIN_SEPARATOR) {
+        if arg.ends_with(".toml")
+            || arg.ends_with(".ssp")
+            || arg.contains(std::path::MAIN_SEPARATOR)
+        {
             bail!("scenario file {arg} not found");
         }
         let names: Vec<&str> = BUILT_IN.iter().map(|(n, _)| *n).collect();
@@ -885,6 +898,14 @@ impl FlyScenario {
                         ));
                     }
                     p.clone()
+                }
+                FmuSource::Archive { archive, entry } => {
+                    let fmu = crate::ssp::open_fmu(archive, entry)
+                        .map_err(|e| located(at, format!("FMU {instance}: {e:#}")))?;
+                    system
+                        .add_fmu(instance.clone(), fmu)
+                        .map_err(|e| located(at, e))?;
+                    continue;
                 }
             };
             let fmu =

@@ -33,6 +33,9 @@ enum Command {
         /// Also package the test FMUs of the export layer (decay.fmu).
         #[arg(long)]
         test_fmus: bool,
+        /// Also write flight.ssp: the default flight as an SSP 1.0 system of the two FMUs.
+        #[arg(long)]
+        ssp: bool,
     },
     /// Show an FMU's variables, units and capabilities.
     Info { fmu: PathBuf },
@@ -96,7 +99,8 @@ enum Command {
     /// Fly a scenario: the truth FMU flies it, the INS FMU navigates on its IMU signals; writes
     /// trajectory.csv, summary.json, plots/*.svg and report.html.
     Fly {
-        /// A built-in scenario (see `schuler scenarios`) or a scenario file (TOML).
+        /// A built-in scenario (see `schuler scenarios`), a scenario file (TOML) or an SSP
+        /// (`.ssp`, as `schuler export --ssp` writes).
         #[arg(default_value = "london-amsterdam")]
         scenario: String,
         /// Output folder; default: out/<scenario name>.
@@ -126,6 +130,13 @@ enum Command {
     },
     /// List the built-in scenarios of `schuler fly`.
     Scenarios,
+    /// Monte Carlo: fly a scenario N times with different INS seeds on T threads; writes
+    /// stats.csv, runs.csv, summary.json, plots/*.svg and report.html (or, with --shard,
+    /// partial.json for `schuler merge`).
+    Batch(runner::batch::BatchArgs),
+    /// Combine the partial results of `schuler batch --shard K/M` into what one unsharded
+    /// batch writes.
+    Merge(runner::batch::MergeArgs),
 }
 
 /// Prints the FMUs' log messages to standard error (errors and warnings always, the rest
@@ -153,6 +164,8 @@ fn install_logger(verbose: bool) {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Command::Batch(args) => runner::batch::main(&args)?,
+        Command::Merge(args) => runner::batch::merge_main(&args)?,
         Command::Fly {
             scenario,
             out,
@@ -262,8 +275,15 @@ fn run(cli: Cli) -> Result<()> {
                 }
             }
         }
-        Command::Export { out, test_fmus } => {
-            let written = package::export_all(&out, test_fmus)?;
+        Command::Export {
+            out,
+            test_fmus,
+            ssp,
+        } => {
+            let mut written = package::export_all(&out, test_fmus)?;
+            if ssp {
+                written.push(runner::ssp::export(&out)?);
+            }
             if written.is_empty() {
                 println!("no FMU crate exports an FMU yet");
             }

@@ -275,7 +275,7 @@ impl Options {
     }
 
     /// The number of steps and the number of steps between reports.
-    fn grid(&self) -> Result<(usize, usize)> {
+    pub fn grid(&self) -> Result<(usize, usize)> {
         let h = self.step;
         if !(h > 0.0 && h.is_finite()) {
             bail!("the step must be > 0, got {h}");
