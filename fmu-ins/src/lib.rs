@@ -631,19 +631,29 @@ impl Model for Ins {
                         * -schuler_nav::gravity::gravity_n(gravity, truth_llh.lat, truth_llh.h)
                 }
             };
+            let w_b = match &input {
+                Input::Rates { w, .. } => *w,
+                Input::Increments { .. } => {
+                    c_nb.transpose() * schuler_nav::rates::earth_rate_n(truth_llh.lat)
+                }
+            };
             let att = euler_to_rotation(truth_e);
             let mut sigma = Vect::zeros();
             let mut fixed = Vect::zeros();
             for k in 0..3 {
                 sigma[covariance::POS + k] = spec.init_pos[k];
                 sigma[covariance::VEL + k] = spec.init_vel[k];
-                let a = &spec.accel;
-                let w = f_b.norm();
-                sigma[covariance::BA + k] =
-                    (a.bias.powi(2) + (a.scale * w).powi(2) + (a.misalignment * w).powi(2)).sqrt();
+                // The equivalent bias (S + M) f of axis k: its scale factor sees f_k, its two
+                // misalignments the other two components.
+                let equivalent = |t: &TriadSpec, x: &Vector3<f64>| {
+                    let across = x.norm_squared() - x[k] * x[k];
+                    (t.bias.powi(2) + (t.scale * x[k]).powi(2) + t.misalignment.powi(2) * across)
+                        .sqrt()
+                };
+                sigma[covariance::BA + k] = equivalent(&spec.accel, &f_b);
+                sigma[covariance::BG + k] = equivalent(&spec.gyro, &w_b);
                 sigma[covariance::MA + k] = spec.accel.instability;
                 sigma[covariance::MG + k] = spec.gyro.instability;
-                sigma[covariance::BG + k] = spec.gyro.bias;
             }
             let att_sigma = att * Matrix3::from_diagonal(&Vector3::from(spec.init_att));
             let fixed_att = -(att * vec3(values, POS_ERR + 6));

@@ -61,11 +61,12 @@
 //!
 //! # Instances
 //!
-//! Each worker thread opens its own copy of the FMUs (FMU instances are not `Send`) and makes
-//! a new [`Master`] per run, which instantiates the FMUs afresh (`fmi2Instantiate`, setting the
-//! run's seed, initialization). Reusing instances with `fmi2Reset` would save only the
-//! instantiation, a few microseconds against the initialization (the truth flies its mission
-//! into Chebyshev series in `fmi2ExitInitializationMode`), which a reset repeats anyway.
+//! The T workers are the main thread (which also journals the runs the others send) and T − 1
+//! threads. Each opens its own copy of the FMUs (FMU instances are not `Send`) and makes a new
+//! [`Master`] per run, which instantiates the FMUs afresh (`fmi2Instantiate`, the run's seed,
+//! initialization). Reusing instances with `fmi2Reset` is not worth it: instantiation and
+//! initialization together take about 3 ms of a one-hour run's 230 ms, and a reset repeats the
+//! initialization (the truth flies its mission into Chebyshev series there) anyway.
 
 use std::cell::RefCell;
 use std::collections::BTreeMap;
@@ -1256,7 +1257,6 @@ fn read_partial(part: &Path) -> Result<(PathBuf, Partial)> {
 /// Combines the partial results of the shards of one batch and writes what the unsharded batch
 /// writes. Partials of other setups, a missing, doubled or incomplete shard are refused.
 pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Outcome> {
-    let began = Instant::now();
     let mut loaded = Vec::new();
     for part in parts {
         loaded.push(read_partial(part)?);
@@ -1314,7 +1314,6 @@ pub fn merge(parts: &[PathBuf], out: &Path) -> Result<Outcome> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     remove_stale(out)?;
     let files = write_results(out, &results)?;
-    let _ = began;
     Ok(Outcome {
         results,
         dir: out.to_path_buf(),

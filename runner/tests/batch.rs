@@ -1,8 +1,8 @@
 //! `schuler batch` and `schuler merge` as a user runs them: the same bytes on one or two
 //! threads, in one batch or four merged shards, in one go or killed and resumed; bad input
 //! refused in one line; failed runs recorded while the batch goes on. And the physics: the
-//! noise laws of the IMU and the INS's predicted σ against the Monte Carlo spread (ignored by
-//! default: `cargo test --release -p runner --test batch -- --ignored --nocapture`).
+//! noise laws of the IMU and the INS's predicted σ against the Monte Carlo spread (run in
+//! release builds, as `tests/run` does; skipped in debug builds, where they take minutes).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -613,7 +613,10 @@ fn stationary(dir: &Path, name: &str, noise: &str) -> PathBuf {
 }
 
 #[test]
-#[ignore = "200 runs per law: a few seconds in release"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "400 runs: 2 s in release, minutes in a debug build"
+)]
 fn noise_laws_angle_and_velocity_random_walk_grow_as_the_square_root_of_time() {
     let tmp = tempfile::tempdir().unwrap();
     let runs = 200;
@@ -654,8 +657,13 @@ fn noise_laws_angle_and_velocity_random_walk_grow_as_the_square_root_of_time() {
     }
 }
 
+/// Measured: 1.06 / 0.98 (north / east) at 30 min and 1.05 / 0.97 at 60 min, in about a
+/// minute in release on two cores; the sampling error of a σ from 500 runs is about 3 %.
 #[test]
-#[ignore = "500 one-hour flights: about a minute in release on two cores"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "500 one-hour flights: minutes in a debug build"
+)]
 fn the_predicted_sigma_matches_the_monte_carlo_spread() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
