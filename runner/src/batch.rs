@@ -1727,18 +1727,7 @@ fn report_html(r: &Results, figures: &[(&str, Figure)]) -> String {
             let _ = writeln!(h, "<p>… and {} more in runs.csv.</p>", failed - 20);
         }
     }
-    for (file, figure) in figures {
-        let _ = writeln!(
-            h,
-            "<figure id=\"{id}\"><img src=\"plots/{file}\" alt=\"{alt}\" width=\"{w}\" \
-             height=\"{ht}\"><figcaption>{cap}</figcaption></figure>",
-            id = file.trim_end_matches(".svg"),
-            alt = escape(&figure.title),
-            w = figure.width,
-            ht = figure.height(),
-            cap = escape(caption(file))
-        );
-    }
+    crate::report::figures_html(&mut h, figures, caption);
     let _ = writeln!(
         h,
         "<p class=\"foot\">Data: <a href=\"stats.csv\">stats.csv</a> (statistics per output \

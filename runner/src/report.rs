@@ -263,6 +263,22 @@ figcaption { color: #444; font-size: 0.92em; margin-top: 0.4em; }
 ";
 
 /// The report: the summary table and every figure, linked by relative path.
+/// The `<figure>` elements of a report page, each linking its SVG under `plots/`.
+pub fn figures_html(h: &mut String, figures: &[(&str, Figure)], caption: fn(&str) -> &'static str) {
+    for (file, figure) in figures {
+        let _ = writeln!(
+            h,
+            "<figure id=\"{id}\"><img src=\"plots/{file}\" alt=\"{alt}\" width=\"{w}\" \
+             height=\"{ht}\"><figcaption>{cap}</figcaption></figure>",
+            id = file.trim_end_matches(".svg"),
+            alt = escape(&figure.title),
+            w = figure.width,
+            ht = figure.height(),
+            cap = escape(caption(file))
+        );
+    }
+}
+
 pub fn html(s: &Summary, figures: &[(&str, Figure)]) -> String {
     let mut h = String::new();
     let title = format!("Schuler flight: {}", s.scenario);
@@ -353,18 +369,7 @@ pub fn html(s: &Summary, figures: &[(&str, Figure)]) -> String {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(k), escape(&v));
     }
     h.push_str("</table>\n");
-    for (file, figure) in figures {
-        let _ = writeln!(
-            h,
-            "<figure id=\"{id}\"><img src=\"plots/{file}\" alt=\"{alt}\" width=\"{w}\" \
-             height=\"{ht}\"><figcaption>{cap}</figcaption></figure>",
-            id = file.trim_end_matches(".svg"),
-            alt = escape(&figure.title),
-            w = figure.width,
-            ht = figure.height(),
-            cap = escape(caption(file))
-        );
-    }
+    figures_html(&mut h, figures, caption);
     let _ = writeln!(
         h,
         "<p class=\"foot\">Data: <a href=\"trajectory.csv\">trajectory.csv</a> (every output \

@@ -4,42 +4,17 @@
 //! noise laws of the IMU and the INS's predicted σ against the Monte Carlo spread (run in
 //! release builds, as `tests/run` does; skipped in debug builds, where they take minutes).
 
+mod common;
+use common::{fmu, fmu_dir, schuler};
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::sync::OnceLock;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use runner::flight::{self, FlyScenario};
 use runner::master::{Master, Value, VarRef};
 use serde_json::Value as Json;
-
-/// The folder `batch` takes its FMUs from by default (`target/fmu`), made fresh once per test
-/// binary, so that the CLI finds them up to date and no two tests export at the same time.
-fn fmu_dir() -> &'static Path {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let exe = Path::new(env!("CARGO_BIN_EXE_schuler"));
-        let dir = exe.parent().unwrap().parent().unwrap().join("fmu");
-        for id in ["truth", "ins", "decay"] {
-            flight::shipped_fmu(id, &dir).unwrap();
-        }
-        dir
-    })
-}
-
-fn fmu(id: &str) -> String {
-    fmu_dir().join(format!("{id}.fmu")).display().to_string()
-}
-
-fn schuler(args: &[&str], cwd: &Path) -> Output {
-    fmu_dir();
-    Command::new(env!("CARGO_BIN_EXE_schuler"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
 
 fn ok(args: &[&str], cwd: &Path) -> String {
     let p = schuler(args, cwd);

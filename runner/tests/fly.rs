@@ -2,45 +2,14 @@
 //! (one line, non-zero exit, nothing written), and a run an FMU stops (rows kept, summary
 //! saying so).
 
+mod common;
+use common::{fmu, schuler, stderr};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::OnceLock;
 
 use runner::flight::{self, FlyScenario, FmuSource, Overrides};
 use runner::report::PLOT_FILES;
 use serde_json::Value;
-
-/// The folder `fly` takes its FMUs from by default (`target/fmu`), made fresh once per test
-/// binary from the libraries built with it, so that the CLI finds them up to date and no two
-/// tests export at the same time.
-fn fmu_dir() -> &'static Path {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let exe = Path::new(env!("CARGO_BIN_EXE_schuler"));
-        let dir = exe.parent().unwrap().parent().unwrap().join("fmu");
-        for id in ["truth", "ins"] {
-            flight::shipped_fmu(id, &dir).unwrap();
-        }
-        dir
-    })
-}
-
-fn fmu(id: &str) -> String {
-    fmu_dir().join(format!("{id}.fmu")).display().to_string()
-}
-
-fn schuler(args: &[&str], cwd: &Path) -> Output {
-    fmu_dir();
-    Command::new(env!("CARGO_BIN_EXE_schuler"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap()
-}
-
-fn stderr(p: &Output) -> String {
-    String::from_utf8_lossy(&p.stderr).into_owned()
-}
 
 /// A scenario file over the test's FMUs, with more TOML after the `[fmus]` table.
 fn scenario(dir: &Path, name: &str, head: &str, tail: &str) -> PathBuf {

@@ -1,0 +1,40 @@
+//! What the CLI tests share: FMUs exported once per test binary, and running `schuler`.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+use runner::flight;
+
+/// The folder the CLI takes its FMUs from by default (`target/fmu`), made fresh once per test
+/// binary, so that the CLI finds them up to date and no two tests export at the same time.
+pub fn fmu_dir() -> &'static Path {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let exe = Path::new(env!("CARGO_BIN_EXE_schuler"));
+        let dir = exe.parent().unwrap().parent().unwrap().join("fmu");
+        for id in ["truth", "ins", "decay"] {
+            flight::shipped_fmu(id, &dir).unwrap();
+        }
+        dir
+    })
+}
+
+pub fn fmu(id: &str) -> String {
+    fmu_dir().join(format!("{id}.fmu")).display().to_string()
+}
+
+pub fn schuler(args: &[&str], cwd: &Path) -> Output {
+    fmu_dir();
+    Command::new(env!("CARGO_BIN_EXE_schuler"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+pub fn stderr(p: &Output) -> String {
+    String::from_utf8_lossy(&p.stderr).into_owned()
+}
