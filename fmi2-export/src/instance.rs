@@ -283,6 +283,21 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        // The master's every-step case, checked inline: after a step, Reals by valid vr.
+        let table = M::VARIABLES;
+        let plain = self.core.state == State::StepComplete
+            && !self.core.stale_outputs
+            && vrs.iter().all(|&vr| {
+                table
+                    .get(vr as usize)
+                    .is_some_and(|v| matches!(v.kind, Kind::Real { .. }))
+            });
+        if plain {
+            for (o, &vr) in out.iter_mut().zip(vrs) {
+                *o = self.core.values.real(vr);
+            }
+            return Ok(());
+        }
         self.prepare_get("fmi2GetReal", vrs, VarType::Real)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.core.values.real(vr);
@@ -354,6 +369,23 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        // The master's every-step case, checked inline: inputs after a step, finite and in
+        // range. Anything else takes the general path, which names what is wrong.
+        let table = M::VARIABLES;
+        let plain = self.core.state == State::StepComplete
+            && vrs.iter().zip(values).all(|(&vr, &x)| {
+                table.get(vr as usize).is_some_and(|v| {
+                    v.causality == Causality::Input
+                        && matches!(v.kind, Kind::Real { min, max, .. } if x >= min && x <= max)
+                        && x.is_finite()
+                })
+            });
+        if plain {
+            for (&vr, &x) in vrs.iter().zip(values) {
+                self.core.values.set_real(vr, x);
+            }
+            return Ok(());
+        }
         self.set_all(
             "fmi2SetReal",
             VarType::Real,

@@ -156,12 +156,12 @@ impl Covariance {
     /// ω_s Δt ≈ 0.012 and Δt/τ_baro = 0.1 at the default 10 s, so the next term is ~1e-6),
     /// Q_d = (Φ Q Φᵀ + Q) Δt / 2; the INS steps (and baro samples) are `sample_dt` long.
     pub fn propagate(&mut self, op: &Operating, dt: f64, sample_dt: f64) {
-        let fd = self.system(op) * dt;
-        let fd2 = fd * fd;
-        let phi = Mat::identity() + fd + 0.5 * fd2 + fd2 * fd / 6.0;
-        let q = self.process_noise(sample_dt);
-        let qd = 0.5 * (phi * q * phi.transpose() + q) * dt;
-        self.p = phi * self.p * phi.transpose() + qd;
+        let a = self.system(op) * dt;
+        let i = Mat::identity();
+        let phi = i + a * (i + a * (0.5 * i + a / 6.0));
+        // Φ P Φᵀ + (Φ Q Φᵀ + Q) Δt/2, with one pair of products: Φ (P + QΔt/2) Φᵀ + QΔt/2.
+        let half_q = self.process_noise(sample_dt) * (0.5 * dt);
+        self.p = phi * (self.p + half_q) * phi.transpose() + half_q;
         self.p = 0.5 * (self.p + self.p.transpose());
     }
 

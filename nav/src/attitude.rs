@@ -238,15 +238,14 @@ const SMALL_ANGLE: f64 = 1e-3;
 /// Savage, *Strapdown Analytics*).
 pub fn q_from_rotvec(rho: &Vector3<f64>) -> UnitQuaternion<f64> {
     let t2 = rho.norm_squared();
+    if t2 < SMALL_ANGLE * SMALL_ANGLE {
+        // The series are unit to O(t⁸) ≈ 1e-24 here: no normalization needed.
+        let w = 1.0 - t2 / 8.0 + t2 * t2 / 384.0;
+        let k = 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
+        return UnitQuaternion::new_unchecked(Quaternion::new(w, k * rho.x, k * rho.y, k * rho.z));
+    }
     let t = t2.sqrt();
-    let (w, k) = if t < SMALL_ANGLE {
-        (
-            1.0 - t2 / 8.0 + t2 * t2 / 384.0,
-            0.5 - t2 / 48.0 + t2 * t2 / 3840.0,
-        )
-    } else {
-        ((0.5 * t).cos(), (0.5 * t).sin() / t)
-    };
+    let (w, k) = ((0.5 * t).cos(), (0.5 * t).sin() / t);
     UnitQuaternion::new_normalize(Quaternion::new(w, k * rho.x, k * rho.y, k * rho.z))
 }
 
