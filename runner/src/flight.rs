@@ -24,8 +24,9 @@
 //! ins = "ins"                   # target/fmu, exported when absent or stale; else a path:
 //! # ins = "../build/my-ins.fmu" #  "./truth" for a file named truth
 //!
-//! [[connection]]                # default (when no [[connection]] is given): these three
-//! from = "truth.alt"            # output -> input, every step
+//! [[connection]]                # default (when no [[connection]] is given): these three,
+//! from = "truth.alt"            # output -> input, every step (the default connects only
+//!                               # dtheta_*/dvel_* unless [ins] imu_input = "rates")
 //! to = "ins.alt_ref"
 //!
 //! [[connection]]
@@ -317,9 +318,10 @@ fn shipped_fmus() -> Vec<(String, FmuSource, Option<Location>)> {
         .collect()
 }
 
-/// The default wiring: the truth's altitude aids the INS, the IMU signals feed it by name, and
-/// the truth's initial state (`lat` … `yaw`) starts it (`lat0` … `yaw0`).
-pub fn default_connections() -> Vec<ConnectionSpec> {
+/// The default wiring: the truth's altitude aids the INS, the IMU signals it reads feed it
+/// (the increments, or with `imu_input = "rates"` every IMU signal by name), and the truth's
+/// initial state (`lat` … `yaw`) starts it (`lat0` … `yaw0`).
+pub fn default_connections(rates: bool) -> Vec<ConnectionSpec> {
     let c = |from: &str, to: &str, kind, suffix: &str| ConnectionSpec {
         from: from.into(),
         to: to.into(),
@@ -327,11 +329,24 @@ pub fn default_connections() -> Vec<ConnectionSpec> {
         suffix: suffix.into(),
         at: None,
     };
-    vec![
-        c("truth.alt", "ins.alt_ref", Kind::Input, ""),
-        c("truth", "ins", Kind::Input, ""),
-        c("truth", "ins", Kind::Parameter, "0"),
-    ]
+    let mut v = vec![c("truth.alt", "ins.alt_ref", Kind::Input, "")];
+    if rates {
+        v.push(c("truth", "ins", Kind::Input, ""));
+    } else {
+        for axis in ["x", "y", "z"] {
+            for signal in ["dtheta", "dvel"] {
+                let name = format!("{signal}_{axis}");
+                v.push(c(
+                    &format!("truth.{name}"),
+                    &format!("ins.{name}"),
+                    Kind::Input,
+                    "",
+                ));
+            }
+        }
+    }
+    v.push(c("truth", "ins", Kind::Parameter, "0"));
+    v
 }
 
 impl FlyScenario {
@@ -928,7 +943,15 @@ impl FlyScenario {
         }
 
         // Connections: one by one first, then by name (which skips the inputs already taken).
-        let connections = self.connections.clone().unwrap_or_else(default_connections);
+        let rates = self.parameters.iter().any(|p| {
+            p.instance == "ins"
+                && p.var == "imu_input"
+                && matches!(&p.value, ParamValue::Str(v) if v == "rates")
+        });
+        let connections = self
+            .connections
+            .clone()
+            .unwrap_or_else(|| default_connections(rates));
         let (single, by_name): (Vec<_>, Vec<_>) = connections
             .iter()
             .partition(|c| c.from.contains('.') || c.to.contains('.'));

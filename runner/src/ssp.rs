@@ -24,7 +24,7 @@
 //! │   │   │   └── ssd:ParameterBindings/ParameterBinding/ParameterValues/ssv:ParameterSet
 //! │   │   │                           mission = "london-amsterdam"
 //! │   │   └── ssd:Component "ins"     source resources/ins.fmu
-//! │   │       ├── ssd:Connectors      the 13 connected inputs, the bound parameters, every output
+//! │   │       ├── ssd:Connectors      the connected inputs, the bound parameters, every output
 //! │   │       └── … ssv:ParameterSet  imu_grade, seed, lat0 … yaw0 (see below)
 //! │   └── ssd:Connections             truth.alt → ins.alt_ref, and truth.x → ins.x for the 12
 //! │                                   IMU signals dtheta_*, dvel_*, f_*, w_*

@@ -128,13 +128,16 @@ fn the_ssd_reads_back_as_the_default_flight() {
         ]
     );
     let c = s.connections.as_ref().unwrap();
+    // The default flight reads increments, so only those and the altitude are wired.
     let mut want = vec![("truth.alt".to_owned(), "ins.alt_ref".to_owned())];
-    for q in ["f", "w", "dtheta", "dvel"] {
+    for q in ["dtheta", "dvel"] {
         for a in ["x", "y", "z"] {
             want.push((format!("truth.{q}_{a}"), format!("ins.{q}_{a}")));
         }
     }
-    let got: Vec<(String, String)> = c.iter().map(|c| (c.from.clone(), c.to.clone())).collect();
+    want.sort();
+    let mut got: Vec<(String, String)> = c.iter().map(|c| (c.from.clone(), c.to.clone())).collect();
+    got.sort();
     assert_eq!(got, want);
     assert!(c.iter().all(|c| c.kind == Kind::Input));
     let p = |inst: &str, var: &str| {
