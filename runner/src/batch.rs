@@ -1637,22 +1637,7 @@ fn caption(file: &str) -> &'static str {
     }
 }
 
-const CSS: &str = "
-body { font-family: Helvetica, Arial, sans-serif; max-width: 900px; margin: 2em auto;
-       padding: 0 1em; color: #222; line-height: 1.4; }
-h1 { font-size: 1.6em; margin-bottom: 0.2em; }
-.desc { color: #555; margin-top: 0; }
-.status { padding: 0.6em 1em; border-radius: 4px; margin: 1em 0; font-weight: bold; }
-.ok { background: #e6f4ea; border: 1px solid #8cc79f; }
-.failed { background: #fdecea; border: 1px solid #e6a19a; }
-table { border-collapse: collapse; margin: 1em 0; }
-td, th { border-bottom: 1px solid #ddd; padding: 0.3em 1.2em 0.3em 0.4em; text-align: left;
-         vertical-align: top; }
-figure { margin: 2em 0; }
-figure img { width: 100%; height: auto; border: 1px solid #eee; }
-figcaption { color: #444; font-size: 0.92em; margin-top: 0.4em; }
-.foot { color: #777; font-size: 0.85em; margin-top: 3em; }
-";
+use crate::report::CSS;
 
 fn report_html(r: &Results, figures: &[(&str, Figure)]) -> String {
     let s = &r.setup;

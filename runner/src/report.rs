@@ -244,7 +244,8 @@ pub fn human(x: f64) -> String {
     format!("{x:.digits$}")
 }
 
-const CSS: &str = "
+/// The style of every report page.
+pub const CSS: &str = "
 body { font-family: Helvetica, Arial, sans-serif; max-width: 900px; margin: 2em auto;
        padding: 0 1em; color: #222; line-height: 1.4; }
 h1 { font-size: 1.6em; margin-bottom: 0.2em; }
