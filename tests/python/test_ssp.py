@@ -56,7 +56,8 @@ from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd
 
 H, STOP = 0.01, 60.0
 STATE = ["lat", "lon", "alt", "v_north", "v_east", "v_down", "roll", "pitch", "yaw"]
-IMU = [f"{q}_{a}" for q in ("dtheta", "dvel", "f", "w") for a in "xyz"]
+# The default flight reads increments, so only those (and the altitude) are wired.
+IMU = [f"{q}_{a}" for q in ("dtheta", "dvel") for a in "xyz"]
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
