@@ -56,22 +56,17 @@ impl Fitter {
 pub struct Series(pub [f64; LEN]);
 
 impl Series {
-    /// Clenshaw's recurrence, over the first `len` coefficients.
-    #[inline]
-    pub fn eval_len(&self, tau: f64, len: usize) -> f64 {
+    /// Clenshaw's recurrence.
+    pub fn eval(&self, tau: f64) -> f64 {
         let c = &self.0;
         let (mut b1, mut b2) = (0.0, 0.0);
         let two_tau = 2.0 * tau;
-        for k in (1..len).rev() {
-            let b0 = c[k] + two_tau * b1 - b2;
+        for &ck in c[1..].iter().rev() {
+            let b0 = ck + two_tau * b1 - b2;
             b2 = b1;
             b1 = b0;
         }
         c[0] + tau * b1 - b2
-    }
-
-    pub fn eval(&self, tau: f64) -> f64 {
-        self.eval_len(tau, LEN)
     }
 
     /// d/dτ: `c'_{k−1} = c'_{k+1} + 2k c_k`, with `c'_0` halved.
@@ -129,17 +124,9 @@ impl Series {
         self
     }
 
-    /// Number of leading coefficients that matter: trailing ones below `tol` relative to the
-    /// largest are dropped from evaluation.
-    pub fn significant_len(&self, tol: f64) -> usize {
-        let scale = self.0.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-        if scale == 0.0 {
-            return 1;
-        }
-        self.0
-            .iter()
-            .rposition(|c| c.abs() > tol * scale)
-            .map_or(1, |k| k + 1)
+    /// Number of coefficients up to the last non-zero one (at least 1).
+    pub fn degree_count(&self) -> usize {
+        self.0.iter().rposition(|c| *c != 0.0).map_or(1, |k| k + 1)
     }
 }
 

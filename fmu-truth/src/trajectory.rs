@@ -564,11 +564,7 @@ impl Builder {
                 *s = s.truncated(1e-15 * scale);
             }
         }
-        let degrees = series
-            .iter()
-            .map(|s| s.significant_len(0.0))
-            .max()
-            .unwrap_or(1);
+        let degrees = series.iter().map(Series::degree_count).max().unwrap_or(1);
         let t0 = state.t + tau0;
         self.segments.push(Segment {
             t0,

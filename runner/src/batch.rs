@@ -1637,23 +1637,12 @@ fn caption(file: &str) -> &'static str {
     }
 }
 
-use crate::report::CSS;
-
 fn report_html(r: &Results, figures: &[(&str, Figure)]) -> String {
     let s = &r.setup;
     let (cep50, cep95) = r.cep();
     let mut h = String::new();
     let title = format!("Schuler Monte Carlo batch: {}", s.scenario);
-    let _ = writeln!(
-        h,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>",
-        escape(&title)
-    );
-    let _ = writeln!(h, "<h1>{}</h1>", escape(&title));
-    if let Some(d) = &s.description {
-        let _ = writeln!(h, "<p class=\"desc\">{}</p>", escape(d));
-    }
+    crate::report::page_head(&mut h, &title, s.description.as_deref());
     let (ok, failed) = (r.ok(), r.failed());
     let _ = writeln!(
         h,

@@ -280,19 +280,24 @@ pub fn figures_html(h: &mut String, figures: &[(&str, Figure)], caption: fn(&str
     }
 }
 
-pub fn html(s: &Summary, figures: &[(&str, Figure)]) -> String {
-    let mut h = String::new();
-    let title = format!("Schuler flight: {}", s.scenario);
+/// The start of a report page: document head with the style, title, description.
+pub fn page_head(h: &mut String, title: &str, description: Option<&str>) {
     let _ = writeln!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
          <title>{}</title>\n<style>{CSS}</style>\n</head>\n<body>",
-        escape(&title)
+        escape(title)
     );
-    let _ = writeln!(h, "<h1>{}</h1>", escape(&title));
-    if let Some(d) = &s.description {
+    let _ = writeln!(h, "<h1>{}</h1>", escape(title));
+    if let Some(d) = description {
         let _ = writeln!(h, "<p class=\"desc\">{}</p>", escape(d));
     }
+}
+
+pub fn html(s: &Summary, figures: &[(&str, Figure)]) -> String {
+    let mut h = String::new();
+    let title = format!("Schuler flight: {}", s.scenario);
+    page_head(&mut h, &title, s.description.as_deref());
     if s.completed {
         let _ = writeln!(
             h,
