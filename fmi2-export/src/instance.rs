@@ -277,7 +277,7 @@ impl<M: Model> Instance<M> {
             self.ensure_model()?;
         }
         if needs_model && self.core.stale_outputs {
-            self.refresh();
+            self.refresh(vrs);
         }
         Ok(())
     }
@@ -286,13 +286,15 @@ impl<M: Model> Instance<M> {
         // The master's every-step case, checked inline: after a step, Reals by valid vr.
         let table = M::VARIABLES;
         let plain = self.core.state == State::StepComplete
-            && !self.core.stale_outputs
             && vrs.iter().all(|&vr| {
                 table
                     .get(vr as usize)
                     .is_some_and(|v| matches!(v.kind, Kind::Real { .. }))
             });
         if plain {
+            if self.core.stale_outputs {
+                self.refresh(vrs);
+            }
             for (o, &vr) in out.iter_mut().zip(vrs) {
                 *o = self.core.values.real(vr);
             }
@@ -457,11 +459,11 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    fn refresh(&mut self) {
-        if let Some(model) = &self.core.model {
-            model.refresh_outputs(&mut self.core.values);
-        }
-        self.core.stale_outputs = false;
+    fn refresh(&mut self, vrs: &[u32]) {
+        self.core.stale_outputs = match &mut self.core.model {
+            Some(model) => !model.refresh_outputs(&mut self.core.values, vrs),
+            None => false,
+        };
     }
 
     pub fn snapshot(&self) -> Result<Snapshot<M>> {

@@ -66,10 +66,15 @@ pub trait Model: Sized + Clone + serde::Serialize + serde::de::DeserializeOwned 
     /// leaves the costly ones to [`Model::refresh_outputs`].
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), String>;
 
-    /// Writes outputs computed only when read: called after a step, before the first
-    /// `fmi2GetXXX` of an output, so a master that reads a model's outputs only at its output
-    /// interval does not pay for them at every step.
-    fn refresh_outputs(&self, _values: &mut Values) {}
+    /// Writes outputs computed only when read, so that a master that reads a model's outputs
+    /// only at its output interval, or only some of them, does not pay for all at every step.
+    ///
+    /// Called after a step, before an `fmi2GetXXX` that reads outputs, with the value
+    /// references asked for; it must write at least those. Returns whether every output is now
+    /// current: until it does, the next read calls it again.
+    fn refresh_outputs(&mut self, _values: &mut Values, _vrs: &[u32]) -> bool {
+        true
+    }
 }
 
 /// Exports every FMI 2.0 function for `$model` from the cdylib this is expanded in.

@@ -771,8 +771,9 @@ impl Model for Ins {
         Ok(())
     }
 
-    fn refresh_outputs(&self, values: &mut Values) {
+    fn refresh_outputs(&mut self, values: &mut Values, _vrs: &[u32]) -> bool {
         self.write(values);
+        true
     }
 }
 

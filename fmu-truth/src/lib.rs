@@ -16,7 +16,7 @@ use schuler_nav::gravity::GravityModel;
 use serde::{Deserialize, Serialize};
 
 use mission::{LONDON, LONDON_AMSTERDAM, Mission, SEED_ALT, SEED_DURATION};
-use trajectory::{Sample, Trajectory};
+use trajectory::{Sample, Trajectory, group};
 
 const VARIABLES: &[Var] = &[
     Var::param_string("mission", "london-amsterdam").describe(
@@ -152,6 +152,24 @@ const END_TOLERANCE: f64 = 1e-6;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Truth {
     trajectory: Trajectory,
+    /// The time the outputs are for, and the [`group`]s of them already written there.
+    t: f64,
+    fresh: u8,
+}
+
+/// The output count of each [`group`], in table order from `lat` on.
+const GROUP_SIZES: [usize; group::COUNT] = [3, 3, 3, 6, 6, 6];
+const OUTPUT_COUNT: usize = 27;
+
+/// The [`group`] bit of output `i` (counted from `lat`).
+const fn group_of(i: usize) -> u8 {
+    let mut g = 0;
+    let mut end = GROUP_SIZES[0];
+    while i >= end {
+        g += 1;
+        end += GROUP_SIZES[g];
+    }
+    1 << g
 }
 
 /// Resolves the `mission` parameter.
@@ -196,8 +214,9 @@ pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
     Mission::from_toml(&text).map_err(|e| format!("mission file {}: {e}", file.display()))
 }
 
-fn write(values: &mut Values, s: &Sample) {
-    let outputs = [
+/// Writes the outputs of `groups`.
+fn write(values: &mut Values, s: &Sample, groups: u8) {
+    let outputs: [f64; OUTPUT_COUNT] = [
         s.lat,
         s.lon,
         s.alt,
@@ -227,7 +246,9 @@ fn write(values: &mut Values, s: &Sample) {
         s.gravity,
     ];
     for (i, x) in outputs.into_iter().enumerate() {
-        values.set_real(FIRST_OUTPUT + i as u32, x);
+        if group_of(i) & groups != 0 {
+            values.set_real(FIRST_OUTPUT + i as u32, x);
+        }
     }
 }
 
@@ -258,11 +279,15 @@ impl Model for Truth {
                 ctx.start_time
             ));
         }
-        write(values, &trajectory.sample(0.0));
-        Ok(Truth { trajectory })
+        write(values, &trajectory.sample(0.0), group::ALL);
+        Ok(Truth {
+            trajectory,
+            t: 0.0,
+            fresh: group::ALL,
+        })
     }
 
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _values: &mut Values, t: f64, h: f64) -> Result<(), String> {
         let end = self.trajectory.end_time();
         let t1 = t + h;
         if t1 > end + END_TOLERANCE {
@@ -270,8 +295,28 @@ impl Model for Truth {
                 "the mission ends at t = {end} s; cannot step to {t1} s"
             ));
         }
-        write(values, &self.trajectory.sample(t1.min(end)));
+        self.t = t1.min(end);
+        self.fresh = 0;
         Ok(())
+    }
+
+    /// Only the groups read are evaluated: a master feeding an INS reads the increments and
+    /// the altitude, a quarter of the series.
+    fn refresh_outputs(&mut self, values: &mut Values, vrs: &[u32]) -> bool {
+        let mut wanted = 0;
+        for &vr in vrs {
+            if let Some(i) = vr.checked_sub(FIRST_OUTPUT) {
+                wanted |= group_of(i as usize);
+            }
+        }
+        let due = wanted & !self.fresh;
+        if due != 0 {
+            let mut sample = Sample::default();
+            self.trajectory.sample_groups(self.t, due, &mut sample);
+            write(values, &sample, due);
+            self.fresh |= due;
+        }
+        self.fresh == group::ALL
     }
 }
 
@@ -292,6 +337,17 @@ mod tests {
             assert_eq!(VARIABLES[FIRST_OUTPUT as usize + i].name, *n);
         }
         assert_eq!(VARIABLES.len(), FIRST_OUTPUT as usize + names.len());
+        assert_eq!(OUTPUT_COUNT, names.len());
+        assert_eq!(GROUP_SIZES.iter().sum::<usize>(), OUTPUT_COUNT);
+        let group = |name: &str| group_of(names.iter().position(|n| *n == name).unwrap());
+        assert_eq!(group("alt"), group::POSITION);
+        assert_eq!(group("v_north"), group::VELOCITY);
+        assert_eq!(group("yaw"), group::ATTITUDE);
+        assert_eq!(group("w_z"), group::RATES);
+        assert_eq!(group("dtheta_x"), group::INCREMENTS);
+        assert_eq!(group("dvel_z"), group::INCREMENTS);
+        assert_eq!(group("lat_rate"), group::NAVIGATION);
+        assert_eq!(group("gravity"), group::NAVIGATION);
     }
 }
 

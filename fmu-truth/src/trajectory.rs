@@ -55,33 +55,63 @@ const MIN_SEGMENT: f64 = 1e-3;
 /// Below this |latitude| a segment stores latitude and longitude directly.
 const GEOGRAPHIC_LAT: f64 = 89.0 * std::f64::consts::PI / 180.0;
 
+/// Outputs evaluated together, as bits: a master that reads some of them pays for those only.
+pub mod group {
+    /// Latitude, longitude, altitude.
+    pub const POSITION: u8 = 1;
+    pub const VELOCITY: u8 = 2;
+    pub const ATTITUDE: u8 = 4;
+    /// Specific force and angular rate.
+    pub const RATES: u8 = 8;
+    /// Angle and velocity increments.
+    pub const INCREMENTS: u8 = 16;
+    /// Latitude and longitude rates, `ω_in^n`, |g|.
+    pub const NAVIGATION: u8 = 32;
+    pub const ALL: u8 = 63;
+    pub const COUNT: usize = 6;
+    /// The first series of each group, and the end of the last.
+    pub(crate) const START: [usize; COUNT + 1] = [
+        super::out::N_E,
+        super::out::V_N,
+        super::out::EULER,
+        super::out::F_B,
+        super::out::DTHETA,
+        super::out::LAT_RATE,
+        super::out::COUNT,
+    ];
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
     t0: f64,
     t1: f64,
     /// Latitude and longitude are series of their own here (cheaper than from the n-vector).
     geographic: bool,
-    /// `coeffs[k][i]`: coefficient k of output i, degree-major so that all outputs are summed
-    /// in one vectorized Clenshaw pass; as many degrees as the longest significant series.
+    /// `coeffs[k][i]`: coefficient k of output i, degree-major so that the outputs of a group
+    /// are summed in one vectorized Clenshaw pass; as many degrees as the longest significant
+    /// series.
     coeffs: Vec<[f64; out::COUNT]>,
+    /// The number of significant degrees of each group's longest series.
+    degrees: [usize; group::COUNT],
 }
 
 impl Segment {
-    /// All outputs at `tau` ∈ [−1, 1] (Clenshaw's recurrence, for every series at once).
+    /// Outputs `S..S + L` at `tau` ∈ [−1, 1] (Clenshaw's recurrence, for all of them at once),
+    /// summing `degrees` coefficients.
     #[inline]
-    fn eval(&self, tau: f64) -> [f64; out::COUNT] {
-        let mut b1 = [0.0; out::COUNT];
-        let mut b2 = [0.0; out::COUNT];
+    fn eval<const S: usize, const L: usize>(&self, tau: f64, degrees: usize) -> [f64; L] {
+        let mut b1 = [0.0; L];
+        let mut b2 = [0.0; L];
         let two_tau = 2.0 * tau;
-        for c in self.coeffs[1..].iter().rev() {
-            for i in 0..out::COUNT {
-                let b0 = c[i] + two_tau * b1[i] - b2[i];
+        for c in self.coeffs[1..degrees.max(1)].iter().rev() {
+            for i in 0..L {
+                let b0 = c[S + i] + two_tau * b1[i] - b2[i];
                 b2[i] = b1[i];
                 b1[i] = b0;
             }
         }
         let c0 = &self.coeffs[0];
-        std::array::from_fn(|i| c0[i] + tau * b1[i] - b2[i])
+        std::array::from_fn(|i| c0[S + i] + tau * b1[i] - b2[i])
     }
 }
 
@@ -121,6 +151,14 @@ impl Trajectory {
 
     /// The outputs at `t` in [0, end].
     pub fn sample(&mut self, t: f64) -> Sample {
+        let mut s = Sample::default();
+        self.sample_groups(t, group::ALL, &mut s);
+        s
+    }
+
+    /// The outputs of the [`group`]s in `groups` at `t` in [0, end], written into `s`; the
+    /// other fields are left as they were.
+    pub fn sample_groups(&mut self, t: f64, groups: u8, s: &mut Sample) {
         let segs = &self.segments;
         let mut i = self.cursor.min(segs.len() - 1);
         while i + 1 < segs.len() && t >= segs[i].t1 {
@@ -130,33 +168,40 @@ impl Trajectory {
             i -= 1;
         }
         self.cursor = i;
-        let s = &segs[i];
-        let tau = (2.0 * (t - s.t0) / (s.t1 - s.t0) - 1.0).clamp(-1.0, 1.0);
-        let v = s.eval(tau);
-        let e3 = |k: usize| [v[k], v[k + 1], v[k + 2]];
-        let n = e3(out::N_E);
-        let (lat, lon) = if s.geographic {
-            (n[0], wrap_pi(n[1]))
-        } else {
-            (n[2].atan2(n[0].hypot(n[1])), n[1].atan2(n[0]))
-        };
-        Sample {
-            lat,
-            lon,
-            alt: v[out::H],
-            v_n: e3(out::V_N),
-            euler: {
-                let [r, p, y] = e3(out::EULER);
-                [r, p, wrap_pi(y)]
-            },
-            f_b: e3(out::F_B),
-            w_b: e3(out::W_B),
-            dtheta: e3(out::DTHETA),
-            dvel: e3(out::DVEL),
-            lat_rate: v[out::LAT_RATE],
-            lon_rate: v[out::LON_RATE],
-            w_in_n: e3(out::W_IN_N),
-            gravity: v[out::GRAVITY],
+        let seg = &segs[i];
+        let tau = (2.0 * (t - seg.t0) / (seg.t1 - seg.t0) - 1.0).clamp(-1.0, 1.0);
+        let d = &seg.degrees;
+        if groups & group::POSITION != 0 {
+            let [a, b, c, h] = seg.eval::<{ out::N_E }, 4>(tau, d[0]);
+            (s.lat, s.lon) = if seg.geographic {
+                (a, wrap_pi(b))
+            } else {
+                (c.atan2(a.hypot(b)), b.atan2(a))
+            };
+            s.alt = h;
+        }
+        if groups & group::VELOCITY != 0 {
+            s.v_n = seg.eval::<{ out::V_N }, 3>(tau, d[1]);
+        }
+        if groups & group::ATTITUDE != 0 {
+            let [r, p, y] = seg.eval::<{ out::EULER }, 3>(tau, d[2]);
+            s.euler = [r, p, wrap_pi(y)];
+        }
+        if groups & group::RATES != 0 {
+            let v = seg.eval::<{ out::F_B }, 6>(tau, d[3]);
+            s.f_b = [v[0], v[1], v[2]];
+            s.w_b = [v[3], v[4], v[5]];
+        }
+        if groups & group::INCREMENTS != 0 {
+            let v = seg.eval::<{ out::DTHETA }, 6>(tau, d[4]);
+            s.dtheta = [v[0], v[1], v[2]];
+            s.dvel = [v[3], v[4], v[5]];
+        }
+        if groups & group::NAVIGATION != 0 {
+            let v = seg.eval::<{ out::LAT_RATE }, 6>(tau, d[5]);
+            (s.lat_rate, s.lon_rate) = (v[0], v[1]);
+            s.w_in_n = [v[2], v[3], v[4]];
+            s.gravity = v[5];
         }
     }
 }
@@ -564,15 +609,22 @@ impl Builder {
                 *s = s.truncated(1e-15 * scale);
             }
         }
-        let degrees = series.iter().map(Series::degree_count).max().unwrap_or(1);
+        let degrees: [usize; group::COUNT] = std::array::from_fn(|g| {
+            series[group::START[g]..group::START[g + 1]]
+                .iter()
+                .map(Series::degree_count)
+                .max()
+                .unwrap_or(1)
+        });
         let t0 = state.t + tau0;
         self.segments.push(Segment {
             t0,
             t1: t0 + len,
             geographic,
-            coeffs: (0..degrees)
+            coeffs: (0..degrees.iter().copied().max().unwrap_or(1))
                 .map(|k| std::array::from_fn(|i| series[i].0[k]))
                 .collect(),
+            degrees,
         });
         state.n = nv.n[0];
         state.h = nv.h[0];

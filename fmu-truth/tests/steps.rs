@@ -98,3 +98,38 @@ fn a_manoeuvring_flight_gives_the_same_outputs_at_0_01_s_and_10_s_steps() {
     let coarse = every_10s(&mut Sim::with_file(&dir, mission, &[]), end, 1);
     compare("manoeuvres", &fine, &coarse);
 }
+
+/// The outputs are evaluated only for the groups read since the last step: a master that reads
+/// a few of them, or that takes an FMU state in between, must still read the same numbers as
+/// one that reads all of them every time.
+#[test]
+fn reading_some_outputs_gives_the_same_numbers_as_reading_all() {
+    let p = [P::S("mission", "london-glasgow")];
+    let mut all = Sim::new(&p);
+    let mut some = Sim::new(&p);
+    let few: Vec<u32> = ["alt", "dtheta_x", "dvel_z"]
+        .iter()
+        .map(|n| vr(n))
+        .collect();
+    let mut x = [0.0; 3];
+    for k in 1..=1000 {
+        let t = 0.5 * k as f64;
+        let expected = all.step_to(t);
+        some.inst.do_step(some.t, t - some.t).unwrap();
+        some.t = t;
+        some.inst.get_real(&few, &mut x).unwrap();
+        for (i, &v) in few.iter().enumerate() {
+            let name = OUTPUTS[(v - vr("lat")) as usize];
+            assert_eq!(x[i], expected.get(name), "{name} at {t}");
+        }
+        if k % 100 == 0 {
+            // A state taken with only some outputs current, restored elsewhere and read whole.
+            let state = some.inst.snapshot().unwrap();
+            let mut other = Sim::new(&p);
+            other.inst.restore(&state).unwrap();
+            other.t = t;
+            assert_eq!(other.read(), expected, "restored at {t}");
+            assert_eq!(some.read(), expected, "all outputs at {t}");
+        }
+    }
+}
