@@ -154,6 +154,40 @@ pub struct TriadErrors {
     pub misalignment: Matrix3<f64>,
 }
 
+/// The noise gains of one interval `dt`, kept while the interval stays the same.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+struct StepGains {
+    dt: f64,
+    /// `N √dt`, the white noise of an increment.
+    white: f64,
+    /// `e^(−dt/τ)` and `σ √(1 − e^(−2dt/τ))`: the exact Gauss–Markov transition.
+    phi: f64,
+    markov: f64,
+}
+
+impl StepGains {
+    fn new(spec: &TriadSpec, dt: f64) -> StepGains {
+        let phi = if spec.tau > 0.0 {
+            (-dt / spec.tau).exp()
+        } else {
+            0.0
+        };
+        StepGains {
+            dt,
+            white: spec.random_walk * dt.sqrt(),
+            phi,
+            markov: spec.instability * (1.0 - phi * phi).sqrt(),
+        }
+    }
+
+    /// A master stepping at `t_k = k h` gives intervals that differ from `h` by rounding; the
+    /// gains of such an interval differ from those of `h` by 1e-16 relative, far below anything
+    /// the noise model means, so they are recomputed only when the interval really changes.
+    fn fits(&self, dt: f64) -> bool {
+        (dt - self.dt).abs() <= 1e-9 * dt
+    }
+}
+
 /// One realized sensor triad.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Triad {
@@ -162,8 +196,7 @@ pub struct Triad {
     pub bias: Vector3<f64>,
     pub markov: Vector3<f64>,
     spec: TriadSpec,
-    /// (dt, e^(−dt/τ), σ√(1 − e^(−2dt/τ))) of the last step.
-    markov_step: (f64, f64, f64),
+    gains: StepGains,
     /// No error at all: the measurement is the truth.
     perfect: bool,
 }
@@ -193,7 +226,7 @@ impl Triad {
             bias,
             markov,
             spec: *spec,
-            markov_step: (0.0, 0.0, 0.0),
+            gains: StepGains::default(),
         }
     }
 
@@ -203,23 +236,20 @@ impl Triad {
             return *truth;
         }
         let mut out = self.gain * truth + (self.bias + self.markov) * dt;
+        if !self.gains.fits(dt) {
+            self.gains = StepGains::new(&self.spec, dt);
+        }
+        let g = self.gains;
         if self.spec.random_walk > 0.0 {
-            let s = self.spec.random_walk * dt.sqrt();
             for k in 0..3 {
                 let x: f64 = StandardNormal.sample(rng);
-                out[k] += s * x;
+                out[k] += g.white * x;
             }
         }
         if self.spec.instability > 0.0 && self.spec.tau > 0.0 {
-            // e^(−dt/τ) and its noise gain, recomputed only when the step changes.
-            if self.markov_step.0 != dt {
-                let phi = (-dt / self.spec.tau).exp();
-                self.markov_step = (dt, phi, self.spec.instability * (1.0 - phi * phi).sqrt());
-            }
-            let (_, phi, s) = self.markov_step;
             for k in 0..3 {
                 let x: f64 = StandardNormal.sample(rng);
-                self.markov[k] = phi * self.markov[k] + s * x;
+                self.markov[k] = g.phi * self.markov[k] + g.markov * x;
             }
         }
         out

@@ -145,6 +145,11 @@ const V_DOWN0: u32 = vr_of(VARIABLES, "v_down0");
 const DURATION: u32 = vr_of(VARIABLES, "duration");
 /// The outputs are contiguous in the table, in the order [`write`] fills them.
 const FIRST_OUTPUT: u32 = vr_of(VARIABLES, "lat");
+const V_NORTH: u32 = vr_of(VARIABLES, "v_north");
+const ROLL: u32 = vr_of(VARIABLES, "roll");
+const F_X: u32 = vr_of(VARIABLES, "f_x");
+const LAT_RATE: u32 = vr_of(VARIABLES, "lat_rate");
+const DTHETA_X: u32 = vr_of(VARIABLES, "dtheta_x");
 
 /// Time past the mission end that a master's rounding may ask for.
 const END_TOLERANCE: f64 = 1e-6;
@@ -214,42 +219,36 @@ pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
     Mission::from_toml(&text).map_err(|e| format!("mission file {}: {e}", file.display()))
 }
 
+/// The [`group`] bit of each output, counted from `lat`.
+const GROUP_OF: [u8; OUTPUT_COUNT] = {
+    let mut t = [0; OUTPUT_COUNT];
+    let mut i = 0;
+    while i < OUTPUT_COUNT {
+        t[i] = group_of(i);
+        i += 1;
+    }
+    t
+};
+
 /// Writes the outputs of `groups`.
 fn write(values: &mut Values, s: &Sample, groups: u8) {
-    let outputs: [f64; OUTPUT_COUNT] = [
-        s.lat,
-        s.lon,
-        s.alt,
-        s.v_n[0],
-        s.v_n[1],
-        s.v_n[2],
-        s.euler[0],
-        s.euler[1],
-        s.euler[2],
-        s.f_b[0],
-        s.f_b[1],
-        s.f_b[2],
-        s.w_b[0],
-        s.w_b[1],
-        s.w_b[2],
-        s.dtheta[0],
-        s.dtheta[1],
-        s.dtheta[2],
-        s.dvel[0],
-        s.dvel[1],
-        s.dvel[2],
-        s.lat_rate,
-        s.lon_rate,
-        s.w_in_n[0],
-        s.w_in_n[1],
-        s.w_in_n[2],
-        s.gravity,
-    ];
-    for (i, x) in outputs.into_iter().enumerate() {
-        if group_of(i) & groups != 0 {
-            values.set_real(FIRST_OUTPUT + i as u32, x);
+    let mut put = |group: u8, first: u32, xs: &[f64]| {
+        if groups & group != 0 {
+            for (k, &x) in xs.iter().enumerate() {
+                values.set_real(first + k as u32, x);
+            }
         }
-    }
+    };
+    let ([f1, f2, f3], [w1, w2, w3]) = (s.f_b, s.w_b);
+    let ([a1, a2, a3], [v1, v2, v3]) = (s.dtheta, s.dvel);
+    let [n, e, d] = s.w_in_n;
+    put(group::POSITION, FIRST_OUTPUT, &[s.lat, s.lon, s.alt]);
+    put(group::VELOCITY, V_NORTH, &s.v_n);
+    put(group::ATTITUDE, ROLL, &s.euler);
+    put(group::RATES, F_X, &[f1, f2, f3, w1, w2, w3]);
+    put(group::INCREMENTS, DTHETA_X, &[a1, a2, a3, v1, v2, v3]);
+    let navigation = [s.lat_rate, s.lon_rate, n, e, d, s.gravity];
+    put(group::NAVIGATION, LAT_RATE, &navigation);
 }
 
 impl Model for Truth {
@@ -305,8 +304,8 @@ impl Model for Truth {
     fn refresh_outputs(&mut self, values: &mut Values, vrs: &[u32]) -> bool {
         let mut wanted = 0;
         for &vr in vrs {
-            if let Some(i) = vr.checked_sub(FIRST_OUTPUT) {
-                wanted |= group_of(i as usize);
+            if let Some(&g) = GROUP_OF.get(vr.wrapping_sub(FIRST_OUTPUT) as usize) {
+                wanted |= g;
             }
         }
         let due = wanted & !self.fresh;

@@ -288,8 +288,9 @@ pub fn dcm_from_rotvec(rho: &Vector3<f64>) -> Matrix3<f64> {
         let sinc_h = h.sin() / h;
         (t.sin() / t, 0.5 * sinc_h * sinc_h)
     };
-    let k = skew(rho);
-    Matrix3::identity() + a * k + b * (k * k)
+    // [ρ×]² = ρρᵀ − |ρ|² I.
+    let k2 = rho * rho.transpose() - Matrix3::from_diagonal_element(t2);
+    Matrix3::identity() + a * skew(rho) + b * k2
 }
 
 /// Rotation vector from a DCM (logarithm map), via Shepperd's quaternion

@@ -250,7 +250,8 @@ impl Position {
     /// `−2 · 8.08e-9 h sin L · u` in `w`.
     pub fn gravity_w(&self, model: GravityModel) -> Vector3<f64> {
         let s = self.sin_lat();
-        let c = self.c_ew[(2, 0)].hypot(self.c_ew[(2, 1)]);
+        // Both are at most 1: no overflow for `hypot` to guard against.
+        let c = (self.c_ew[(2, 0)].powi(2) + self.c_ew[(2, 1)].powi(2)).sqrt();
         let (_, g_d) = gravity::gravity_from_sin_cos(model, s, c, self.h);
         match model {
             GravityModel::Wgs84 => {
