@@ -719,7 +719,7 @@ impl Model for Ins {
             }
             _ => unreachable!("the input kind is fixed at initialization"),
         };
-        if !(dtheta.iter().chain(dvel.iter()).all(|x| x.is_finite())) {
+        if !(dtheta.sum() + dvel.sum()).is_finite() {
             return Err("the IMU inputs are not finite".into());
         }
         self.input = now;
@@ -740,14 +740,15 @@ impl Model for Ins {
             self.nav.v_w.z += dv_down;
         }
 
-        let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
-        let state_finite = finite(&self.nav.v_w)
-            && finite(&self.f_meas)
-            && finite(&self.w_meas)
-            && self.nav.pos.h().is_finite()
-            && self.nav.pos.c_ew().iter().all(|x| x.is_finite())
-            && self.nav.q_wb.coords.iter().all(|x| x.is_finite());
-        if !state_finite {
+        // One NaN or infinity anywhere makes the sum non-finite; the sum of a sane state is
+        // nowhere near overflowing.
+        let sum = self.nav.v_w.sum()
+            + self.f_meas.sum()
+            + self.w_meas.sum()
+            + self.nav.pos.h()
+            + self.nav.pos.c_ew().sum()
+            + self.nav.q_wb.coords.sum();
+        if !sum.is_finite() {
             return Err(format!(
                 "the navigation solution is no longer finite (increments Δθ = {dtheta:?} rad, \
                  Δv = {dvel:?} m/s over {h} s)"

@@ -137,19 +137,29 @@ pub fn gravity_n(model: GravityModel, lat: f64, h: f64) -> Vector3<f64> {
 /// without latitude (the pole-safe [`crate::Position`]).
 pub fn gravity_from_sin_cos(model: GravityModel, sin_lat: f64, cos_lat: f64, h: f64) -> (f64, f64) {
     let s2 = sin_lat * sin_lat;
-    let sin_2lat = 2.0 * sin_lat * cos_lat;
+    let g_d = gravity_down(model, s2, 1.0 / (1.0 - E2 * s2).sqrt(), h);
+    let g_n = match model {
+        GravityModel::Wgs84 => -NORTH_GRAVITY_COEFF * h * 2.0 * sin_lat * cos_lat,
+        GravityModel::Seed => 0.0,
+    };
+    (g_n, g_d)
+}
+
+/// `g_D` of [`gravity_n`] from `sin²L` and `1/√(1 − e² sin²L)`, the factor the radii of
+/// curvature share (so a caller that has them pays no second square root); `sin²2L` is
+/// `4 sin²L (1 − sin²L)`.
+#[inline]
+pub fn gravity_down(model: GravityModel, s2: f64, inv_w: f64, h: f64) -> f64 {
     match model {
         GravityModel::Wgs84 => {
-            let g0 = GAMMA_E * (1.0 + K_SOMIGLIANA * s2) / (1.0 - E2 * s2).sqrt();
-            let g_d =
-                g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 * h * h / (A * A));
-            (-NORTH_GRAVITY_COEFF * h * sin_2lat, g_d)
+            let g0 = GAMMA_E * (1.0 + K_SOMIGLIANA * s2) * inv_w;
+            g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 * h * h / (A * A))
         }
         GravityModel::Seed => {
             use wgs84::seed::{ALPHA, BETA, G0};
             let q = 1.0 + h / wgs84::seed::R;
-            let g = G0 * (1.0 + ALPHA * s2 + BETA * sin_2lat * sin_2lat);
-            (0.0, g / (q * q))
+            let sin2_2lat = 4.0 * s2 * (1.0 - s2);
+            G0 * (1.0 + ALPHA * s2 + BETA * sin2_2lat) / (q * q)
         }
     }
 }

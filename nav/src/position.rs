@@ -184,10 +184,22 @@ impl Position {
     /// `(R_N, R_E)` at the current latitude from `sin L` (seed eqs. 5–6;
     /// Groves eqs. 2.105–2.106). Pole-safe.
     pub fn radii(&self) -> (f64, f64) {
-        let s = self.sin_lat();
-        let w2 = 1.0 - E2 * s * s;
-        let re = A / w2.sqrt();
-        (re * (1.0 - E2) / w2, re)
+        let c = self.curvature();
+        (c.r_n, c.r_e)
+    }
+
+    /// The radii of curvature from `sin L`, with `1/√(1 − e² sin²L)`, which gravity shares.
+    #[inline]
+    fn curvature(&self) -> Curvature {
+        let s2 = self.sin_lat().powi(2);
+        let inv_w = 1.0 / (1.0 - E2 * s2).sqrt();
+        let r_e = A * inv_w;
+        Curvature {
+            s2,
+            inv_w,
+            r_e,
+            r_n: r_e * (1.0 - E2) * inv_w * inv_w,
+        }
     }
 
     /// ECEF position, m: `r_e = −(R_E + h) d − e² R_E sin L ẑ` with `d` the
@@ -217,12 +229,23 @@ impl Position {
     /// The position-dependent part of [`Self::transport_rate_w`], which is linear in the
     /// velocity: computed once, applied to several velocities.
     pub fn transport(&self) -> Transport {
-        let (rn, re) = self.radii();
+        self.transport_from(&self.curvature())
+    }
+
+    fn transport_from(&self, c: &Curvature) -> Transport {
+        let rho_e = 1.0 / (c.r_e + self.h);
         Transport {
-            rho_e: 1.0 / (re + self.h),
-            kappa: E2 * rn / ((1.0 - E2) * (rn + self.h) * (re + self.h)),
+            rho_e,
+            kappa: E2 * c.r_n * rho_e / ((1.0 - E2) * (c.r_n + self.h)),
             u: Vector2::new(self.c_ew[(2, 0)], self.c_ew[(2, 1)]),
         }
+    }
+
+    /// [`Self::transport`] and [`Self::gravity_w`] together, what a strapdown update needs,
+    /// sharing their square root.
+    pub fn transport_and_gravity(&self, model: GravityModel) -> (Transport, Vector3<f64>) {
+        let c = self.curvature();
+        (self.transport_from(&c), self.gravity_from(model, &c))
     }
 
     /// As [`Self::step`] without re-orthonormalizing `c_ew`: for callers that do it
@@ -249,10 +272,11 @@ impl Position {
     /// the WGS-84 north term `−8.08e-9 h sin 2L` (Groves eq. 2.140) becomes
     /// `−2 · 8.08e-9 h sin L · u` in `w`.
     pub fn gravity_w(&self, model: GravityModel) -> Vector3<f64> {
-        let s = self.sin_lat();
-        // Both are at most 1: no overflow for `hypot` to guard against.
-        let c = (self.c_ew[(2, 0)].powi(2) + self.c_ew[(2, 1)].powi(2)).sqrt();
-        let (_, g_d) = gravity::gravity_from_sin_cos(model, s, c, self.h);
+        self.gravity_from(model, &self.curvature())
+    }
+
+    fn gravity_from(&self, model: GravityModel, c: &Curvature) -> Vector3<f64> {
+        let g_d = gravity::gravity_down(model, c.s2, c.inv_w, self.h);
         match model {
             GravityModel::Wgs84 => {
                 let k = -2.0 * gravity::NORTH_GRAVITY_COEFF * self.h * self.sin_lat();
@@ -323,6 +347,15 @@ impl Position {
             h: self.h + k * (h1 + 2.0 * h2 + 2.0 * h3 + h4),
         }
     }
+}
+
+/// `sin²L`, `1/√(1 − e² sin²L)` and the radii of curvature at one position.
+#[derive(Debug, Clone, Copy)]
+struct Curvature {
+    s2: f64,
+    inv_w: f64,
+    r_e: f64,
+    r_n: f64,
 }
 
 /// `ω_ew^w = [m_y, −m_x, 0]`, `m = ρ_E v_h + κ (u·v_h) u` at one position

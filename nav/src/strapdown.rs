@@ -73,12 +73,11 @@ impl Strapdown {
         // in e, turns in w at −ω_ew (d/dt ω_ie^w = −ω_ew^w × ω_ie^w); radii and gravity
         // change too little over half an interval to matter.
         let v_mid = self.v_w + 0.5 * self.dv_w_prev;
-        let transport = self.pos.transport();
+        let (transport, g_w) = self.pos.transport_and_gravity(self.gravity);
         let w_ew = transport.rate(&v_mid);
         let w_ie_start = self.pos.earth_rate_w();
         let w_ie = w_ie_start - 0.5 * dt * w_ew.cross(&w_ie_start);
         let zeta = (w_ie + w_ew) * dt;
-        let g_w = self.pos.gravity_w(self.gravity);
 
         let f_w = self.q_wb * dv_b;
         let dv_w = f_w - 0.5 * zeta.cross(&f_w) + (g_w - (2.0 * w_ie + w_ew).cross(&v_mid)) * dt;
