@@ -78,6 +78,10 @@ pub struct Instance<M: Model> {
     pub(crate) categories: [bool; LOG_CATEGORIES.len()],
     pub(crate) logging_on_at_instantiate: bool,
     pub(crate) core: Snapshot<M>,
+    /// Per value reference, the finite range a Real input accepts after initialization, and an
+    /// empty one (NaN bounds) for every other variable: the every-step `fmi2SetReal` needs two
+    /// comparisons a value.
+    input_ranges: Box<[[f64; 2]]>,
 }
 
 /// `fmi2DoStep` accepts a communication point this close to the instance's own time, so that a
@@ -95,6 +99,15 @@ impl<M: Model> Instance<M> {
             categories: [true; LOG_CATEGORIES.len()],
             logging_on_at_instantiate: logging_on,
             core: Snapshot::instantiated(),
+            input_ranges: M::VARIABLES
+                .iter()
+                .map(|v| match v.kind {
+                    Kind::Real { min, max, .. } if v.causality == Causality::Input => {
+                        [min.max(f64::MIN), max.min(f64::MAX)]
+                    }
+                    _ => [f64::NAN; 2],
+                })
+                .collect(),
         }
     }
 
@@ -373,14 +386,11 @@ impl<M: Model> Instance<M> {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
         // The master's every-step case, checked inline: inputs after a step, finite and in
         // range. Anything else takes the general path, which names what is wrong.
-        let table = M::VARIABLES;
         let plain = self.core.state == State::StepComplete
             && vrs.iter().zip(values).all(|(&vr, &x)| {
-                table.get(vr as usize).is_some_and(|v| {
-                    v.causality == Causality::Input
-                        && matches!(v.kind, Kind::Real { min, max, .. } if x >= min && x <= max)
-                        && x.is_finite()
-                })
+                self.input_ranges
+                    .get(vr as usize)
+                    .is_some_and(|&[min, max]| x >= min && x <= max)
             });
         if plain {
             for (&vr, &x) in vrs.iter().zip(values) {

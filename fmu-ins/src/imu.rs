@@ -5,13 +5,13 @@
 //!
 //! Turn-on errors (bias, scale factor, misalignment) are drawn once from the grade's 1σ values;
 //! the Gauss–Markov bias instability and the white noise at every interval. All draws come from
-//! one PCG-64 generator seeded by the `seed` parameter, in a fixed order, so a seed gives the
-//! same flight bit for bit on every machine.
+//! one xoshiro256++ generator (Blackman & Vigna) seeded by the `seed` parameter, in a fixed
+//! order, so a seed gives the same flight bit for bit on every machine.
 
 use nalgebra::{Matrix3, Vector3};
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
-use rand_pcg::Pcg64;
+use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 const G0: f64 = 9.806_65;
@@ -202,7 +202,7 @@ pub struct Triad {
 }
 
 impl Triad {
-    fn realize(spec: &TriadSpec, fixed: &TriadErrors, rng: &mut Pcg64) -> Triad {
+    fn realize(spec: &TriadSpec, fixed: &TriadErrors, rng: &mut Xoshiro256PlusPlus) -> Triad {
         let mut n = || -> f64 { StandardNormal.sample(rng) };
         let bias = fixed.bias + Vector3::from_fn(|_, _| spec.bias * n());
         let scale = fixed.scale + Vector3::from_fn(|_, _| spec.scale * n());
@@ -231,7 +231,12 @@ impl Triad {
     }
 
     /// The measured increment over `dt`; advances the Gauss–Markov state.
-    fn measure(&mut self, truth: &Vector3<f64>, dt: f64, rng: &mut Pcg64) -> Vector3<f64> {
+    fn measure(
+        &mut self,
+        truth: &Vector3<f64>,
+        dt: f64,
+        rng: &mut Xoshiro256PlusPlus,
+    ) -> Vector3<f64> {
         if self.perfect {
             return *truth;
         }
@@ -260,7 +265,7 @@ impl Triad {
 pub struct Imu {
     pub accel: Triad,
     pub gyro: Triad,
-    rng: Pcg64,
+    rng: Xoshiro256PlusPlus,
 }
 
 /// Initialization errors drawn with the IMU: NED position (m), velocity (m/s), attitude (rad).
@@ -279,7 +284,7 @@ impl Imu {
         gyro: &TriadErrors,
         seed: u64,
     ) -> (Imu, InitErrors) {
-        let mut rng = Pcg64::seed_from_u64(seed);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
         let a = Triad::realize(&spec.accel, accel, &mut rng);
         let g = Triad::realize(&spec.gyro, gyro, &mut rng);
         let mut draw = |s: &[f64; 3]| {

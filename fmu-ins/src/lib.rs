@@ -477,7 +477,7 @@ pub struct Ins {
     /// The previous inputs, to difference counters or average rates.
     input: Input,
     baro: Option<(BaroLoop, f64, f64)>,
-    baro_rng: rand_pcg::Pcg64,
+    baro_rng: rand_xoshiro::Xoshiro256PlusPlus,
     covariance: Option<(Covariance, f64, f64)>,
     f_meas: Vector3<f64>,
     w_meas: Vector3<f64>,
@@ -724,8 +724,9 @@ impl Model for Ins {
         }
         self.input = now;
         let (dth_m, dv_m) = self.imu.measure(&dtheta, &dvel, h);
-        self.f_meas = dv_m / h;
-        self.w_meas = dth_m / h;
+        let per_second = 1.0 / h;
+        self.f_meas = dv_m * per_second;
+        self.w_meas = dth_m * per_second;
         self.nav.update(&dth_m, &dv_m, h);
 
         if let Some((lp, bias, noise)) = &mut self.baro {

@@ -85,6 +85,8 @@ pub mod group {
 pub struct Segment {
     t0: f64,
     t1: f64,
+    /// `2 / (t1 − t0)`, from time to the series' variable.
+    d_tau: f64,
     /// Latitude and longitude are series of their own here (cheaper than from the n-vector).
     geographic: bool,
     /// `coeffs[k][i]`: coefficient k of output i, degree-major so that the outputs of a group
@@ -169,7 +171,7 @@ impl Trajectory {
         }
         self.cursor = i;
         let seg = &segs[i];
-        let tau = (2.0 * (t - seg.t0) / (seg.t1 - seg.t0) - 1.0).clamp(-1.0, 1.0);
+        let tau = ((t - seg.t0) * seg.d_tau - 1.0).clamp(-1.0, 1.0);
         let d = &seg.degrees;
         if groups & group::POSITION != 0 {
             let [a, b, c, h] = seg.eval::<{ out::N_E }, 4>(tau, d[0]);
@@ -620,6 +622,7 @@ impl Builder {
         self.segments.push(Segment {
             t0,
             t1: t0 + len,
+            d_tau: 2.0 / len,
             geographic,
             coeffs: (0..degrees.iter().copied().max().unwrap_or(1))
                 .map(|k| std::array::from_fn(|i| series[i].0[k]))

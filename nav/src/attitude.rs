@@ -277,13 +277,13 @@ pub fn rotvec_from_q(q: &UnitQuaternion<f64>) -> Vector3<f64> {
 /// Titterton & Weston).
 pub fn dcm_from_rotvec(rho: &Vector3<f64>) -> Matrix3<f64> {
     let t2 = rho.norm_squared();
-    let t = t2.sqrt();
-    let (a, b) = if t < SMALL_ANGLE {
+    let (a, b) = if t2 < SMALL_ANGLE * SMALL_ANGLE {
         (
             1.0 - t2 / 6.0 + t2 * t2 / 120.0,
             0.5 - t2 / 24.0 + t2 * t2 / 720.0,
         )
     } else {
+        let t = t2.sqrt();
         let h = 0.5 * t;
         let sinc_h = h.sin() / h;
         (t.sin() / t, 0.5 * sinc_h * sinc_h)

@@ -491,6 +491,8 @@ struct Port<A: Access> {
     set: Vec<u32>,
     source: Vec<usize>,
     values: Vec<A::T>,
+    /// `Some(i)` when `source` is `i, i + 1, …`: the inputs are set straight from the buffer.
+    run_start: Option<usize>,
 }
 
 impl<A: Access> Default for Port<A> {
@@ -501,21 +503,37 @@ impl<A: Access> Default for Port<A> {
             set: Vec::new(),
             source: Vec::new(),
             values: Vec::new(),
+            run_start: None,
         }
     }
 }
 
 impl<A: Access> Port<A> {
+    fn add_input(&mut self, vr: u32, source: usize) {
+        self.set.push(vr);
+        self.source.push(source);
+        self.values.push(A::T::default());
+        let first = self.source[0];
+        let contiguous = self.source.iter().enumerate().all(|(k, &s)| s == first + k);
+        self.run_start = contiguous.then_some(first);
+    }
+
     #[inline]
     fn push(&mut self, inst: &mut InstanceCS, b: &Buffers, fmu: &str, t: f64) -> Result<()> {
         if self.set.is_empty() {
             return Ok(());
         }
         let buffer = A::buffer(b);
-        for (v, &s) in self.values.iter_mut().zip(&self.source) {
-            *v = buffer[s];
-        }
-        check(A::set(inst, &self.set, &self.values), fmu, A::SET, t)
+        let values = match self.run_start {
+            Some(i) => &buffer[i..i + self.set.len()],
+            None => {
+                for (v, &s) in self.values.iter_mut().zip(&self.source) {
+                    *v = buffer[s];
+                }
+                &self.values
+            }
+        };
+        check(A::set(inst, &self.set, values), fmu, A::SET, t)
     }
 
     #[inline]
@@ -938,24 +956,15 @@ impl<'a> Master<'a> {
             match l.ty {
                 Ty::Real => {
                     let src = units[l.from].real.offset + at;
-                    let p = &mut units[l.to].real;
-                    p.set.push(l.to_vr);
-                    p.source.push(src);
-                    p.values.push(0.0);
+                    units[l.to].real.add_input(l.to_vr, src);
                 }
                 Ty::Integer => {
                     let src = units[l.from].integer.offset + at;
-                    let p = &mut units[l.to].integer;
-                    p.set.push(l.to_vr);
-                    p.source.push(src);
-                    p.values.push(0);
+                    units[l.to].integer.add_input(l.to_vr, src);
                 }
                 Ty::Boolean => {
                     let src = units[l.from].boolean.offset + at;
-                    let p = &mut units[l.to].boolean;
-                    p.set.push(l.to_vr);
-                    p.source.push(src);
-                    p.values.push(0);
+                    units[l.to].boolean.add_input(l.to_vr, src);
                 }
                 Ty::String => unreachable!("refused above"),
             }
@@ -1112,6 +1121,7 @@ impl<'a> Master<'a> {
         reported += 1;
 
         let mut t = start;
+        let mut until_output = self.every;
         for i in 1..=self.steps {
             let t1 = if i == self.steps {
                 stop
@@ -1141,7 +1151,9 @@ impl<'a> Master<'a> {
                 }
             }
             t = t1;
-            if i % self.every == 0 || i == self.steps {
+            until_output -= 1;
+            if until_output == 0 || i == self.steps {
+                until_output = self.every;
                 self.report(&mut insts, t)?;
                 on_output(t, &self.outputs)?;
                 reported += 1;

@@ -10,8 +10,17 @@ use schuler_tests::coupled::{Coupled, P};
 
 fn main() {
     println!("truth -> ins, London-Amsterdam, 360000 coupled steps of 0.01 s, best of 3");
-    for grade in ["ideal", "navigation"] {
-        for predict in [true, false] {
+    // `COUPLED_ONLY=navigation` (or `ideal`) runs one grade with error prediction, for profiling.
+    let only = std::env::var("COUPLED_ONLY").ok();
+    let configs: Vec<(&str, bool)> = match only.as_deref() {
+        Some(g) => vec![(g, true)],
+        None => ["ideal", "navigation"]
+            .into_iter()
+            .flat_map(|g| [(g, true), (g, false)])
+            .collect(),
+    };
+    {
+        for (grade, predict) in configs {
             let best = (0..3)
                 .map(|_| {
                     let mut c = Coupled::new(
