@@ -229,7 +229,8 @@ pub fn euler_from_q_nb(q_nb: &UnitQuaternion<f64>) -> Euler {
 }
 
 /// Below this angle (rad) the exponential/logarithm maps use Taylor series;
-/// the first omitted term is ≤ θ⁶/5040 ≈ 2e-22, far below one ulp.
+/// the first omitted term is ≤ θ⁶/5040 ≈ 2e-22, far below one ulp. Their coefficients are
+/// multiplied as reciprocals: the maps run on every strapdown update.
 const SMALL_ANGLE: f64 = 1e-3;
 
 /// Quaternion from a rotation vector (exact exponential map),
@@ -240,8 +241,8 @@ pub fn q_from_rotvec(rho: &Vector3<f64>) -> UnitQuaternion<f64> {
     let t2 = rho.norm_squared();
     if t2 < SMALL_ANGLE * SMALL_ANGLE {
         // The series are unit to O(t⁸) ≈ 1e-24 here: no normalization needed.
-        let w = 1.0 - t2 / 8.0 + t2 * t2 / 384.0;
-        let k = 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
+        let w = 1.0 - t2 * (1.0 / 8.0) + t2 * t2 * (1.0 / 384.0);
+        let k = 0.5 - t2 * (1.0 / 48.0) + t2 * t2 * (1.0 / 3840.0);
         return UnitQuaternion::new_unchecked(Quaternion::new(w, k * rho.x, k * rho.y, k * rho.z));
     }
     let t = t2.sqrt();
@@ -279,8 +280,8 @@ pub fn dcm_from_rotvec(rho: &Vector3<f64>) -> Matrix3<f64> {
     let t2 = rho.norm_squared();
     let (a, b) = if t2 < SMALL_ANGLE * SMALL_ANGLE {
         (
-            1.0 - t2 / 6.0 + t2 * t2 / 120.0,
-            0.5 - t2 / 24.0 + t2 * t2 / 720.0,
+            1.0 - t2 * (1.0 / 6.0) + t2 * t2 * (1.0 / 120.0),
+            0.5 - t2 * (1.0 / 24.0) + t2 * t2 * (1.0 / 720.0),
         )
     } else {
         let t = t2.sqrt();

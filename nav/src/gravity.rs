@@ -153,11 +153,11 @@ pub fn gravity_down(model: GravityModel, s2: f64, inv_w: f64, h: f64) -> f64 {
     match model {
         GravityModel::Wgs84 => {
             let g0 = GAMMA_E * (1.0 + K_SOMIGLIANA * s2) * inv_w;
-            g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 * h * h / (A * A))
+            g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 / (A * A) * h * h)
         }
         GravityModel::Seed => {
             use wgs84::seed::{ALPHA, BETA, G0};
-            let q = 1.0 + h / wgs84::seed::R;
+            let q = 1.0 + h * (1.0 / wgs84::seed::R);
             let sin2_2lat = 4.0 * s2 * (1.0 - s2);
             G0 * (1.0 + ALPHA * s2 + BETA * sin2_2lat) / (q * q)
         }

@@ -43,6 +43,10 @@ pub struct Strapdown {
 /// every 16 updates keeps it at rounding level for a small part of the cost.
 const ORTHONORMALIZE_EVERY: u32 = 16;
 
+/// Series coefficients are multiplied by as reciprocals: a division costs several
+/// multiplications, and the update is on every step of every flight.
+const TWELFTH: f64 = 1.0 / 12.0;
+
 impl Strapdown {
     /// Aligned at a position with an NED velocity and a 3-2-1 attitude; `w` starts as NED.
     pub fn new(llh: Llh, v_n: Vector3<f64>, euler: Euler, gravity: GravityModel) -> Strapdown {
@@ -62,8 +66,9 @@ impl Strapdown {
     pub fn update(&mut self, dtheta: &Vector3<f64>, dvel: &Vector3<f64>, dt: f64) {
         let (alpha, dv_b) = match (self.coning, self.prev) {
             (true, Some((dth_p, dv_p))) => (
-                dtheta + dth_p.cross(dtheta) / 12.0,
-                dvel + 0.5 * dtheta.cross(dvel) + (dth_p.cross(dvel) + dv_p.cross(dtheta)) / 12.0,
+                dtheta + dth_p.cross(dtheta) * TWELFTH,
+                dvel + 0.5 * dtheta.cross(dvel)
+                    + (dth_p.cross(dvel) + dv_p.cross(dtheta)) * TWELFTH,
             ),
             _ => (*dtheta, dvel + 0.5 * dtheta.cross(dvel)),
         };
