@@ -145,6 +145,7 @@ const V_DOWN0: u32 = vr_of(VARIABLES, "v_down0");
 const DURATION: u32 = vr_of(VARIABLES, "duration");
 /// The outputs are contiguous in the table, in the order [`write`] fills them.
 const FIRST_OUTPUT: u32 = vr_of(VARIABLES, "lat");
+const ALT: u32 = vr_of(VARIABLES, "alt");
 const V_NORTH: u32 = vr_of(VARIABLES, "v_north");
 const ROLL: u32 = vr_of(VARIABLES, "roll");
 const F_X: u32 = vr_of(VARIABLES, "f_x");
@@ -163,7 +164,7 @@ pub struct Truth {
 }
 
 /// The output count of each [`group`], in table order from `lat` on.
-const GROUP_SIZES: [usize; group::COUNT] = [3, 3, 3, 6, 6, 6];
+const GROUP_SIZES: [usize; group::COUNT] = [2, 1, 3, 3, 6, 6, 6];
 const OUTPUT_COUNT: usize = 27;
 
 /// The [`group`] bit of output `i` (counted from `lat`).
@@ -242,7 +243,8 @@ fn write(values: &mut Values, s: &Sample, groups: u8) {
     let ([f1, f2, f3], [w1, w2, w3]) = (s.f_b, s.w_b);
     let ([a1, a2, a3], [v1, v2, v3]) = (s.dtheta, s.dvel);
     let [n, e, d] = s.w_in_n;
-    put(group::POSITION, FIRST_OUTPUT, &[s.lat, s.lon, s.alt]);
+    put(group::POSITION, FIRST_OUTPUT, &[s.lat, s.lon]);
+    put(group::ALTITUDE, ALT, &[s.alt]);
     put(group::VELOCITY, V_NORTH, &s.v_n);
     put(group::ATTITUDE, ROLL, &s.euler);
     put(group::RATES, F_X, &[f1, f2, f3, w1, w2, w3]);
@@ -300,7 +302,7 @@ impl Model for Truth {
     }
 
     /// Only the groups read are evaluated: a master feeding an INS reads the increments and
-    /// the altitude, a quarter of the series.
+    /// the altitude, seven of the 28 series.
     fn refresh_outputs(&mut self, values: &mut Values, vrs: &[u32]) -> bool {
         let mut wanted = 0;
         for &vr in vrs {
@@ -339,7 +341,8 @@ mod tests {
         assert_eq!(OUTPUT_COUNT, names.len());
         assert_eq!(GROUP_SIZES.iter().sum::<usize>(), OUTPUT_COUNT);
         let group = |name: &str| group_of(names.iter().position(|n| *n == name).unwrap());
-        assert_eq!(group("alt"), group::POSITION);
+        assert_eq!(group("lon"), group::POSITION);
+        assert_eq!(group("alt"), group::ALTITUDE);
         assert_eq!(group("v_north"), group::VELOCITY);
         assert_eq!(group("yaw"), group::ATTITUDE);
         assert_eq!(group("w_z"), group::RATES);

@@ -57,21 +57,24 @@ const GEOGRAPHIC_LAT: f64 = 89.0 * std::f64::consts::PI / 180.0;
 
 /// Outputs evaluated together, as bits: a master that reads some of them pays for those only.
 pub mod group {
-    /// Latitude, longitude, altitude.
+    /// Latitude and longitude.
     pub const POSITION: u8 = 1;
-    pub const VELOCITY: u8 = 2;
-    pub const ATTITUDE: u8 = 4;
+    /// Altitude alone, what a baro-aided INS reads.
+    pub const ALTITUDE: u8 = 2;
+    pub const VELOCITY: u8 = 4;
+    pub const ATTITUDE: u8 = 8;
     /// Specific force and angular rate.
-    pub const RATES: u8 = 8;
+    pub const RATES: u8 = 16;
     /// Angle and velocity increments.
-    pub const INCREMENTS: u8 = 16;
+    pub const INCREMENTS: u8 = 32;
     /// Latitude and longitude rates, `ω_in^n`, |g|.
-    pub const NAVIGATION: u8 = 32;
-    pub const ALL: u8 = 63;
-    pub const COUNT: usize = 6;
+    pub const NAVIGATION: u8 = 64;
+    pub const ALL: u8 = 127;
+    pub const COUNT: usize = 7;
     /// The first series of each group, and the end of the last.
     pub(crate) const START: [usize; COUNT + 1] = [
         super::out::N_E,
+        super::out::H,
         super::out::V_N,
         super::out::EULER,
         super::out::F_B,
@@ -174,33 +177,35 @@ impl Trajectory {
         let tau = ((t - seg.t0) * seg.d_tau - 1.0).clamp(-1.0, 1.0);
         let d = &seg.degrees;
         if groups & group::POSITION != 0 {
-            let [a, b, c, h] = seg.eval::<{ out::N_E }, 4>(tau, d[0]);
+            let [a, b, c] = seg.eval::<{ out::N_E }, 3>(tau, d[0]);
             (s.lat, s.lon) = if seg.geographic {
                 (a, wrap_pi(b))
             } else {
                 (c.atan2(a.hypot(b)), b.atan2(a))
             };
-            s.alt = h;
+        }
+        if groups & group::ALTITUDE != 0 {
+            [s.alt] = seg.eval::<{ out::H }, 1>(tau, d[1]);
         }
         if groups & group::VELOCITY != 0 {
-            s.v_n = seg.eval::<{ out::V_N }, 3>(tau, d[1]);
+            s.v_n = seg.eval::<{ out::V_N }, 3>(tau, d[2]);
         }
         if groups & group::ATTITUDE != 0 {
-            let [r, p, y] = seg.eval::<{ out::EULER }, 3>(tau, d[2]);
+            let [r, p, y] = seg.eval::<{ out::EULER }, 3>(tau, d[3]);
             s.euler = [r, p, wrap_pi(y)];
         }
         if groups & group::RATES != 0 {
-            let v = seg.eval::<{ out::F_B }, 6>(tau, d[3]);
+            let v = seg.eval::<{ out::F_B }, 6>(tau, d[4]);
             s.f_b = [v[0], v[1], v[2]];
             s.w_b = [v[3], v[4], v[5]];
         }
         if groups & group::INCREMENTS != 0 {
-            let v = seg.eval::<{ out::DTHETA }, 6>(tau, d[4]);
+            let v = seg.eval::<{ out::DTHETA }, 6>(tau, d[5]);
             s.dtheta = [v[0], v[1], v[2]];
             s.dvel = [v[3], v[4], v[5]];
         }
         if groups & group::NAVIGATION != 0 {
-            let v = seg.eval::<{ out::LAT_RATE }, 6>(tau, d[5]);
+            let v = seg.eval::<{ out::LAT_RATE }, 6>(tau, d[6]);
             (s.lat_rate, s.lon_rate) = (v[0], v[1]);
             s.w_in_n = [v[2], v[3], v[4]];
             s.gravity = v[5];
