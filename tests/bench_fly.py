@@ -25,7 +25,8 @@ folder, so that they hold the libraries built with it):
   ins.doStep), no recording; timed around the step loop only.
 
 Targets: master loop >= 3 M coupled steps/s on one core; >= 15x faster than the fmpy master;
-fly with output every 1 s within 1.5x of the master loop alone.
+fly with output every 1 s within 1.5x of the master loop alone, both the run and the whole
+process.
 """
 
 import argparse
@@ -156,7 +157,7 @@ def main():
         print(f"  schuler fly, output every 1 s ({rows} rows)  {fly_run:8.3f} s  "
               f"= {fly_run / loop:.2f} x the loop alone      (target <= 1.5x)")
         print(f"  schuler fly, whole process (+ unpacking, plots, report) "
-              f"{fly_total:6.3f} s = {fly_total / loop:.2f} x the loop alone")
+              f"{fly_total:6.3f} s = {fly_total / loop:.2f} x the loop alone   (target <= 1.5x)")
         if f_steps == STEPS:
             # Both masters flew the same thing: the INS end positions agree to rounding.
             with open(tmp / "b0" / "trajectory.csv") as f:

@@ -3,17 +3,23 @@
 /// The shortest text that parses back to the same `f64`, in plain notation where that stays
 /// short and in exponent notation otherwise.
 pub fn number(x: f64) -> String {
-    let a = x.abs();
-    if x == 0.0 || (1e-4..1e15).contains(&a) {
-        format!("{x}")
-    } else if x.is_finite() {
-        format!("{x:e}")
+    let mut s = String::new();
+    push_number(&mut s, x);
+    s
+}
+
+/// [`number`] appended to `out`, without allocating: results are written a row a second.
+pub fn push_number(out: &mut String, x: f64) {
+    if x.is_finite() {
+        let mut buffer = ryu::Buffer::new();
+        let s = buffer.format_finite(x);
+        out.push_str(s.strip_suffix(".0").unwrap_or(s));
     } else if x.is_nan() {
-        "nan".to_owned()
+        out.push_str("nan");
     } else if x > 0.0 {
-        "inf".to_owned()
+        out.push_str("inf");
     } else {
-        "-inf".to_owned()
+        out.push_str("-inf");
     }
 }
 
@@ -45,7 +51,10 @@ mod tests {
             assert_eq!(back.to_bits(), x.to_bits(), "{x}");
         }
         assert_eq!(number(3600.0), "3600");
+        assert_eq!(number(-0.5), "-0.5");
         assert_eq!(number(1e-300), "1e-300");
+        assert_eq!(number(f64::NAN), "nan");
+        assert_eq!(number(f64::NEG_INFINITY), "-inf");
     }
 
     #[test]

@@ -25,6 +25,7 @@ use crate::csv;
 use crate::flight::Flight;
 use crate::master::{Master, Outputs, Value};
 use crate::report;
+use crate::scenario;
 
 /// One nautical mile, m.
 pub const NM: f64 = 1852.0;
@@ -309,20 +310,10 @@ pub fn fly(flight: &Flight, dir: &Path, progress: bool) -> Result<Flown> {
         let v = o.values();
         let real = |i: usize| value_of(&v[i]);
         let err = position_error(truth.map(real), ins.map(real));
-        line.clear();
-        line.push_str(&csv::number(t));
-        for x in v {
-            line.push(',');
-            match x {
-                Value::Real(x) => line.push_str(&csv::number(*x)),
-                Value::Integer(i) => line.push_str(&i.to_string()),
-                Value::Boolean(b) => line.push_str(if *b { "true" } else { "false" }),
-                Value::String(s) => line.push_str(&csv::field(s)),
-            }
-        }
+        scenario::csv_row(&mut line, t, o);
         for e in err {
             line.push(',');
-            line.push_str(&csv::number(e));
+            csv::push_number(&mut line, e);
         }
         line.push('\n');
         let w = match &mut out {

@@ -439,10 +439,10 @@ impl Figure {
             let upper: Vec<(f64, f64)> = ok.iter().map(|&i| (sx(b.x[i]), sy(b.hi[i]))).collect();
             let lower: Vec<(f64, f64)> = ok.iter().map(|&i| (sx(b.x[i]), sy(b.lo[i]))).collect();
             for (x, y) in thin(&upper) {
-                let _ = write!(pts, "{x:.1},{y:.1} ");
+                push_point(&mut pts, x, y);
             }
             for (x, y) in thin(&lower).into_iter().rev() {
-                let _ = write!(pts, "{x:.1},{y:.1} ");
+                push_point(&mut pts, x, y);
             }
             let _ = writeln!(
                 s,
@@ -469,7 +469,7 @@ impl Figure {
                 let screen: Vec<(f64, f64)> =
                     segment.iter().map(|&(x, y)| (sx(x), sy(y))).collect();
                 for (x, y) in thin(&screen) {
-                    let _ = write!(pts, "{x:.1},{y:.1} ");
+                    push_point(&mut pts, x, y);
                 }
                 let _ = writeln!(
                     s,
@@ -524,6 +524,26 @@ impl Figure {
 
 /// Screen points thinned to at most four per pixel column (the first, lowest, highest and
 /// last, in their order): the same picture, with smooth curves down to two points a column.
+/// `x,y ` in tenths of a pixel, as `{:.1}` writes them but without the general float
+/// formatter: a plot has thousands of points.
+fn push_point(out: &mut String, x: f64, y: f64) {
+    for (v, end) in [(x, ','), (y, ' ')] {
+        let tenths = (v * 10.0).round();
+        if tenths.abs() < 1e15 {
+            let t = tenths as i64;
+            let sign = if t < 0 { "-" } else { "" };
+            let _ = write!(
+                out,
+                "{sign}{}.{}{end}",
+                t.unsigned_abs() / 10,
+                t.unsigned_abs() % 10
+            );
+        } else {
+            let _ = write!(out, "{v:.1}{end}");
+        }
+    }
+}
+
 fn thin(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(points.len().min(4096));
     let mut i = 0;
@@ -608,6 +628,20 @@ mod tests {
         assert!(a.lo < 0.0 && a.hi > 0.0);
         let a = Axis::new(10000.0, 10000.0, 4, 0.0);
         assert!(a.lo < 10000.0 && a.hi > 10000.0 && !a.ticks.is_empty());
+    }
+
+    #[test]
+    fn points_are_written_in_tenths() {
+        let mut s = String::new();
+        for (x, y) in [
+            (0.0, 12.34),
+            (-0.04, 479.96),
+            (-3.25, -0.06),
+            (605.25, 1e16),
+        ] {
+            push_point(&mut s, x, y);
+        }
+        assert_eq!(s, "0.0,12.3 0.0,480.0 -3.3,-0.1 605.3,10000000000000000.0 ");
     }
 
     #[test]

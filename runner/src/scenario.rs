@@ -1,5 +1,6 @@
 //! A system described as text (the arguments of `schuler run`), and a run written as CSV.
 
+use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -75,20 +76,21 @@ impl Scenario {
     }
 }
 
-/// Appends one CSV row: the time, then every value.
+/// One CSV row, without its line break: the time, then every value.
 pub fn csv_row(line: &mut String, t: f64, outputs: &Outputs) {
     line.clear();
-    line.push_str(&csv::number(t));
+    csv::push_number(line, t);
     for v in outputs.values() {
         line.push(',');
         match v {
-            Value::Real(x) => line.push_str(&csv::number(*x)),
-            Value::Integer(x) => line.push_str(&x.to_string()),
+            Value::Real(x) => csv::push_number(line, *x),
+            Value::Integer(x) => {
+                let _ = write!(line, "{x}");
+            }
             Value::Boolean(x) => line.push_str(if *x { "true" } else { "false" }),
             Value::String(s) => line.push_str(&csv::field(s)),
         }
     }
-    line.push('\n');
 }
 
 /// Runs the master and writes `time` and every recorded variable as CSV, row by row as they
@@ -102,6 +104,7 @@ pub fn run_to_csv(master: &mut Master, out: &mut dyn Write) -> Result<RunSummary
     let mut line = String::new();
     let result = master.run(|t, outputs| {
         csv_row(&mut line, t, outputs);
+        line.push('\n');
         out.write_all(line.as_bytes()).map_err(write_error)
     });
     let flushed = out.flush().map_err(write_error);
