@@ -12,8 +12,8 @@ Options: --bin (default target/release/schuler, or $SCHULER_BIN), --runs N (defa
 
 Both batches fly the same N runs (the statistics are bit-identical whatever the thread count,
 which is checked here too); `wall_time_s` is read from each batch's summary.json (the runs
-and the statistics, not the process start), the peak resident memory from the kernel's
-accounting of each child process. Targets (issue 6): 1000 runs <= 75 s on two cores,
+and the statistics, not the process start), the peak resident memory from the batch
+process's high-water mark (Linux /proc). Targets (issue 6): 1000 runs <= 75 s on two cores,
 speed-up from 1 to 2 threads >= 1.8, peak memory <= 200 MB.
 """
 
@@ -24,8 +24,20 @@ import pathlib
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def peak_mb(pid):
+    """The peak resident memory so far of a live process, MB (Linux: VmHWM), else None."""
+    try:
+        for line in pathlib.Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return None
 
 
 def batch(exe, runs, threads, out):
@@ -33,14 +45,19 @@ def batch(exe, runs, threads, out):
     p = subprocess.Popen([str(exe), "batch", "london-amsterdam", "--runs", str(runs),
                           "--threads", str(threads), "--out", str(out), "--quiet"],
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(p.pid, 0)
+    # The kernel's maxrss of a child counts the Python process it was forked from, so the
+    # child's own high-water mark is read while it runs (it only grows).
+    peak = 0.0
+    while p.poll() is None:
+        peak = max(peak, peak_mb(p.pid) or 0.0)
+        time.sleep(0.05)
     err = p.stderr.read().decode()
     p.stderr.close()
-    if os.waitstatus_to_exitcode(status) != 0:
+    if p.returncode != 0:
         sys.exit(f"schuler batch failed: {err}")
     summary = json.loads((out / "summary.json").read_text())
     assert summary["ok"] == runs, summary
-    return summary, usage.ru_maxrss / 1024.0, (out / "stats.csv").read_bytes()
+    return summary, peak, (out / "stats.csv").read_bytes()
 
 
 def main():
@@ -62,7 +79,7 @@ def main():
         par, par_mb, par_stats = batch(exe, n, t, tmp / "parallel")
         one, one_mb, one_stats = batch(exe, n, 1, tmp / "serial")
     if par_stats != one_stats:
-        sys.exit("the statistics differ between 1 and {t} threads")
+        sys.exit(f"the statistics differ between 1 and {t} threads")
     scale = 1000 / n
     wall = par["wall_time_s"]
     print(f"  {t} threads  {wall:7.2f} s  {par['runs_per_second']:6.2f} runs/s  "

@@ -1,6 +1,7 @@
 //! Steps per second of the truth FMU through its C ABI: one hour at 100 Hz (360 000 doSteps
-//! of 0.01 s), as a master drives it, with and without reading all its outputs each step.
-//! Target: at least 5 million doSteps per second on one core.
+//! of 0.01 s), as a master drives it: reading all its outputs each step, reading the seven an
+//! INS reads, and reading none. Target: at least 5 million doSteps per second on one core, all
+//! outputs read.
 //!
 //! `cargo bench -p schuler-tests --bench truth_steps`
 
@@ -56,20 +57,37 @@ fn main() {
                 (r.max(r2), i.min(i2))
             })
     };
-    let (rate, init) = best(&[]);
+    let increments: Vec<u32> = [
+        "alt", "dtheta_x", "dtheta_y", "dtheta_z", "dvel_x", "dvel_y", "dvel_z",
+    ]
+    .iter()
+    .map(|n| {
+        schuler_tests::xml::scalar_variables(&fmu.xml)
+            .into_iter()
+            .find(|v| v.name == *n)
+            .map(|v| v.value_reference)
+            .expect("an INS input of the truth")
+    })
+    .collect();
     println!("truth: {STEPS} doSteps of {H} s, London-Amsterdam, best of 5");
+    let (rate, init) = best(&outputs);
     println!(
         "  initialization (mission flown once): {:.2} ms",
         init * 1e3
     );
     println!(
-        "  doStep only:                {:>6.2} M steps/s (target >= 5)",
+        "  doStep + GetReal of all {} outputs:      {:>6.2} M steps/s (target >= 5)",
+        outputs.len(),
         rate / 1e6
     );
-    let (rate, _) = best(&outputs);
+    let (rate, _) = best(&increments);
     println!(
-        "  doStep + GetReal of {} outputs: {:>6.2} M steps/s",
-        outputs.len(),
+        "  doStep + GetReal of the 7 an INS reads:  {:>6.2} M steps/s",
+        rate / 1e6
+    );
+    let (rate, _) = best(&[]);
+    println!(
+        "  doStep alone (outputs are computed when read): {:>6.2} M steps/s",
         rate / 1e6
     );
 }
