@@ -145,12 +145,6 @@ const V_DOWN0: u32 = vr_of(VARIABLES, "v_down0");
 const DURATION: u32 = vr_of(VARIABLES, "duration");
 /// The outputs are contiguous in the table, in the order [`write`] fills them.
 const FIRST_OUTPUT: u32 = vr_of(VARIABLES, "lat");
-const ALT: u32 = vr_of(VARIABLES, "alt");
-const V_NORTH: u32 = vr_of(VARIABLES, "v_north");
-const ROLL: u32 = vr_of(VARIABLES, "roll");
-const F_X: u32 = vr_of(VARIABLES, "f_x");
-const LAT_RATE: u32 = vr_of(VARIABLES, "lat_rate");
-const DTHETA_X: u32 = vr_of(VARIABLES, "dtheta_x");
 
 /// Time past the mission end that a master's rounding may ask for.
 const END_TOLERANCE: f64 = 1e-6;
@@ -163,20 +157,19 @@ pub struct Truth {
     fresh: u8,
 }
 
-/// The output count of each [`group`], in table order from `lat` on.
-const GROUP_SIZES: [usize; group::COUNT] = [2, 1, 3, 3, 6, 6, 6];
-const OUTPUT_COUNT: usize = 27;
-
-/// The [`group`] bit of output `i` (counted from `lat`).
-const fn group_of(i: usize) -> u8 {
-    let mut g = 0;
-    let mut end = GROUP_SIZES[0];
-    while i >= end {
-        g += 1;
-        end += GROUP_SIZES[g];
-    }
-    1 << g
-}
+/// The first output of each [`group`] in table order, and the end of the last: a group's
+/// outputs are contiguous.
+const GROUP_FIRST: [u32; group::COUNT + 1] = [
+    FIRST_OUTPUT,
+    vr_of(VARIABLES, "alt"),
+    vr_of(VARIABLES, "v_north"),
+    vr_of(VARIABLES, "roll"),
+    vr_of(VARIABLES, "f_x"),
+    vr_of(VARIABLES, "dtheta_x"),
+    vr_of(VARIABLES, "lat_rate"),
+    VARIABLES.len() as u32,
+];
+const OUTPUT_COUNT: usize = (GROUP_FIRST[group::COUNT] - FIRST_OUTPUT) as usize;
 
 /// Resolves the `mission` parameter.
 pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
@@ -223,34 +216,42 @@ pub fn mission_from(values: &Values, ctx: &Context) -> Result<Mission, String> {
 /// The [`group`] bit of each output, counted from `lat`.
 const GROUP_OF: [u8; OUTPUT_COUNT] = {
     let mut t = [0; OUTPUT_COUNT];
-    let mut i = 0;
-    while i < OUTPUT_COUNT {
-        t[i] = group_of(i);
-        i += 1;
+    let mut g = 0;
+    while g < group::COUNT {
+        let mut vr = GROUP_FIRST[g];
+        while vr < GROUP_FIRST[g + 1] {
+            t[(vr - FIRST_OUTPUT) as usize] = 1 << g;
+            vr += 1;
+        }
+        g += 1;
     }
     t
 };
 
 /// Writes the outputs of `groups`.
 fn write(values: &mut Values, s: &Sample, groups: u8) {
-    let mut put = |group: u8, first: u32, xs: &[f64]| {
+    let mut put = |group: u8, xs: &[f64]| {
         if groups & group != 0 {
+            let g = group.trailing_zeros() as usize;
+            debug_assert_eq!(xs.len() as u32, GROUP_FIRST[g + 1] - GROUP_FIRST[g]);
             for (k, &x) in xs.iter().enumerate() {
-                values.set_real(first + k as u32, x);
+                values.set_real(GROUP_FIRST[g] + k as u32, x);
             }
         }
     };
     let ([f1, f2, f3], [w1, w2, w3]) = (s.f_b, s.w_b);
     let ([a1, a2, a3], [v1, v2, v3]) = (s.dtheta, s.dvel);
     let [n, e, d] = s.w_in_n;
-    put(group::POSITION, FIRST_OUTPUT, &[s.lat, s.lon]);
-    put(group::ALTITUDE, ALT, &[s.alt]);
-    put(group::VELOCITY, V_NORTH, &s.v_n);
-    put(group::ATTITUDE, ROLL, &s.euler);
-    put(group::RATES, F_X, &[f1, f2, f3, w1, w2, w3]);
-    put(group::INCREMENTS, DTHETA_X, &[a1, a2, a3, v1, v2, v3]);
-    let navigation = [s.lat_rate, s.lon_rate, n, e, d, s.gravity];
-    put(group::NAVIGATION, LAT_RATE, &navigation);
+    put(group::POSITION, &[s.lat, s.lon]);
+    put(group::ALTITUDE, &[s.alt]);
+    put(group::VELOCITY, &s.v_n);
+    put(group::ATTITUDE, &s.euler);
+    put(group::RATES, &[f1, f2, f3, w1, w2, w3]);
+    put(group::INCREMENTS, &[a1, a2, a3, v1, v2, v3]);
+    put(
+        group::NAVIGATION,
+        &[s.lat_rate, s.lon_rate, n, e, d, s.gravity],
+    );
 }
 
 impl Model for Truth {
@@ -339,8 +340,7 @@ mod tests {
         }
         assert_eq!(VARIABLES.len(), FIRST_OUTPUT as usize + names.len());
         assert_eq!(OUTPUT_COUNT, names.len());
-        assert_eq!(GROUP_SIZES.iter().sum::<usize>(), OUTPUT_COUNT);
-        let group = |name: &str| group_of(names.iter().position(|n| *n == name).unwrap());
+        let group = |name: &str| GROUP_OF[names.iter().position(|n| *n == name).unwrap()];
         assert_eq!(group("lon"), group::POSITION);
         assert_eq!(group("alt"), group::ALTITUDE);
         assert_eq!(group("v_north"), group::VELOCITY);

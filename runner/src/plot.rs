@@ -522,8 +522,6 @@ impl Figure {
     }
 }
 
-/// Screen points thinned to at most four per pixel column (the first, lowest, highest and
-/// last, in their order): the same picture, with smooth curves down to two points a column.
 /// `x,y ` in tenths of a pixel, as `{:.1}` writes them but without the general float
 /// formatter: a plot has thousands of points.
 fn push_point(out: &mut String, x: f64, y: f64) {
@@ -544,6 +542,8 @@ fn push_point(out: &mut String, x: f64, y: f64) {
     }
 }
 
+/// Screen points thinned to at most four per pixel column (the first, lowest, highest and
+/// last, in their order): the same picture, with smooth curves down to two points a column.
 fn thin(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(points.len().min(4096));
     let mut i = 0;
