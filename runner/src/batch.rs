@@ -312,6 +312,20 @@ pub struct RunRow {
     pub message: String,
 }
 
+impl RunRow {
+    /// The numbers of the row, in the order of runs.csv and of the journal.
+    fn numbers(&self) -> [f64; 6] {
+        [
+            self.end_time,
+            self.final_north,
+            self.final_east,
+            self.final_down,
+            self.final_horizontal,
+            self.max_horizontal,
+        ]
+    }
+}
+
 /// The true and the INS ground track of one run: (lat, lon) in rad at every output time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Track {
@@ -495,14 +509,7 @@ fn encode(r: &RunRecord) -> Vec<u8> {
     e.u64(w.run);
     e.u32(w.seed as u32);
     e.u8(u8::from(w.ok));
-    for x in [
-        w.end_time,
-        w.final_north,
-        w.final_east,
-        w.final_down,
-        w.final_horizontal,
-        w.max_horizontal,
-    ] {
+    for x in w.numbers() {
         e.f64(x);
     }
     e.str(&w.message);
@@ -1374,14 +1381,7 @@ fn runs_csv(r: &Results) -> String {
             w.seed,
             if w.ok { "ok" } else { "failed" }
         );
-        for x in [
-            w.end_time,
-            w.final_north,
-            w.final_east,
-            w.final_down,
-            w.final_horizontal,
-            w.max_horizontal,
-        ] {
+        for x in w.numbers() {
             let _ = write!(s, ",{}", csv::number(x));
         }
         let _ = writeln!(s, ",{}", csv::field(&w.message));
