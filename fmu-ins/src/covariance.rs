@@ -18,6 +18,7 @@
 //! `x xᵀ`, so that for one deterministic source the predicted σ is the predicted |error|.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use schuler_nav::attitude::skew;
 use serde::{Deserialize, Serialize};
 
 use crate::vertical::Gains;
@@ -67,10 +68,6 @@ pub struct Covariance {
 
 fn put(m: &mut Mat, r: usize, c: usize, block: &Matrix3<f64>) {
     m.fixed_view_mut::<3, 3>(r, c).copy_from(block);
-}
-
-fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
 impl Covariance {

@@ -21,7 +21,7 @@ use schuler_nav::ecef::{c_en, wrap_pi};
 use schuler_nav::geodesic;
 use schuler_nav::gravity::{GravityModel, gravity_magnitude, gravity_n};
 use schuler_nav::radii::radii;
-use schuler_nav::rates::{earth_rate_n, transport_rate_n};
+use schuler_nav::rates::{lat_lon_rates, w_in_n};
 use schuler_nav::wgs84::OMEGA_IE;
 use serde::{Deserialize, Serialize};
 
@@ -536,9 +536,9 @@ impl Builder {
             let a_e = Vector3::new(v_dot[0].eval(tau), v_dot[1].eval(tau), v_dot[2].eval(tau));
             f_b[j] = c_be * (a_e - g_e + 2.0 * w_ie_e.cross(&v_e[j]));
             let v = nv.v_n[j];
-            w_in[j] = earth_rate_n(lat) + transport_rate_n(lat, h, &v);
-            let (r_n, r_e) = radii(lat);
-            rates[j] = (v.x / (r_n + h), v.y / ((r_e + h) * lat.cos()));
+            w_in[j] = w_in_n(lat, h, &v);
+            let (lat_rate, lon_rate, _) = lat_lon_rates(lat, h, &v);
+            rates[j] = (lat_rate, lon_rate);
             g_mag[j] = gravity_magnitude(self.gravity, lat, h);
         }
 

@@ -103,7 +103,12 @@ impl FromStr for GravityModel {
 /// Groves eq. 2.134; TR8350.2 eq. 4-1.
 pub fn somigliana(lat: f64) -> f64 {
     let s2 = lat.sin().powi(2);
-    GAMMA_E * (1.0 + K_SOMIGLIANA * s2) / (1.0 - E2 * s2).sqrt()
+    somigliana_from(s2, 1.0 / (1.0 - E2 * s2).sqrt())
+}
+
+/// [`somigliana`] from `sin²L` and `1/√(1 − e² sin²L)`.
+fn somigliana_from(s2: f64, inv_w: f64) -> f64 {
+    GAMMA_E * (1.0 + K_SOMIGLIANA * s2) * inv_w
 }
 
 /// Seed surface gravity, seed eq. (2) in its standard form
@@ -111,10 +116,13 @@ pub fn somigliana(lat: f64) -> f64 {
 ///
 /// The seed prints `β sin²λ` for the last term; see [`wgs84::seed::BETA`].
 pub fn seed_surface_gravity(lat: f64) -> f64 {
+    seed_surface_from(lat.sin().powi(2))
+}
+
+/// [`seed_surface_gravity`] from `sin²L`, with `sin²2L = 4 sin²L (1 − sin²L)`.
+fn seed_surface_from(s2: f64) -> f64 {
     use wgs84::seed::{ALPHA, BETA, G0};
-    let s = lat.sin();
-    let s2l = (2.0 * lat).sin();
-    G0 * (1.0 + ALPHA * s * s + BETA * s2l * s2l)
+    G0 * (1.0 + ALPHA * s2 + BETA * 4.0 * s2 * (1.0 - s2))
 }
 
 /// Gravity vector in NED at geodetic latitude `lat` (rad) and ellipsoidal
@@ -129,37 +137,27 @@ pub fn seed_surface_gravity(lat: f64) -> f64 {
 ///   `g(0)` from [`seed_surface_gravity`] (seed eq. 2) and `r = a`; `g_N = 0`.
 pub fn gravity_n(model: GravityModel, lat: f64, h: f64) -> Vector3<f64> {
     let (s, c) = lat.sin_cos();
-    let (g_n, g_d) = gravity_from_sin_cos(model, s, c, h);
+    let s2 = s * s;
+    let g_d = gravity_down(model, s2, 1.0 / (1.0 - E2 * s2).sqrt(), h);
+    let g_n = match model {
+        GravityModel::Wgs84 => -NORTH_GRAVITY_COEFF * h * 2.0 * s * c,
+        GravityModel::Seed => 0.0,
+    };
     Vector3::new(g_n, 0.0, g_d)
 }
 
-/// `(g_N, g_D)` of [`gravity_n`] from `sin L` and `cos L`, for callers that carry position
-/// without latitude (the pole-safe [`crate::Position`]).
-pub fn gravity_from_sin_cos(model: GravityModel, sin_lat: f64, cos_lat: f64, h: f64) -> (f64, f64) {
-    let s2 = sin_lat * sin_lat;
-    let g_d = gravity_down(model, s2, 1.0 / (1.0 - E2 * s2).sqrt(), h);
-    let g_n = match model {
-        GravityModel::Wgs84 => -NORTH_GRAVITY_COEFF * h * 2.0 * sin_lat * cos_lat,
-        GravityModel::Seed => 0.0,
-    };
-    (g_n, g_d)
-}
-
 /// `g_D` of [`gravity_n`] from `sin²L` and `1/√(1 − e² sin²L)`, the factor the radii of
-/// curvature share (so a caller that has them pays no second square root); `sin²2L` is
-/// `4 sin²L (1 − sin²L)`.
+/// curvature share (so a caller that has them pays no second square root).
 #[inline]
 pub fn gravity_down(model: GravityModel, s2: f64, inv_w: f64, h: f64) -> f64 {
     match model {
         GravityModel::Wgs84 => {
-            let g0 = GAMMA_E * (1.0 + K_SOMIGLIANA * s2) * inv_w;
-            g0 * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 / (A * A) * h * h)
+            somigliana_from(s2, inv_w)
+                * (1.0 - 2.0 / A * (1.0 + F + M - 2.0 * F * s2) * h + 3.0 / (A * A) * h * h)
         }
         GravityModel::Seed => {
-            use wgs84::seed::{ALPHA, BETA, G0};
             let q = 1.0 + h * (1.0 / wgs84::seed::R);
-            let sin2_2lat = 4.0 * s2 * (1.0 - s2);
-            G0 * (1.0 + ALPHA * s2 + BETA * sin2_2lat) / (q * q)
+            seed_surface_from(s2) / (q * q)
         }
     }
 }
