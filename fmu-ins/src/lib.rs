@@ -624,18 +624,14 @@ impl Model for Ins {
         // The covariance starts from the spreads and the fixed errors of this very setup.
         let covariance = values.boolean(PREDICT).then(|| {
             let c_nb = c_nb_from_euler(truth_e);
-            let f_b = match &input {
-                Input::Rates { f, .. } => *f,
-                Input::Increments { .. } => {
+            // The IMU signals at the start: given as rates, or those of the aircraft at rest.
+            let (f_b, w_b) = match &input {
+                Input::Rates { f, w } => (*f, *w),
+                Input::Increments { .. } => (
                     c_nb.transpose()
-                        * -schuler_nav::gravity::gravity_n(gravity, truth_llh.lat, truth_llh.h)
-                }
-            };
-            let w_b = match &input {
-                Input::Rates { w, .. } => *w,
-                Input::Increments { .. } => {
-                    c_nb.transpose() * schuler_nav::rates::earth_rate_n(truth_llh.lat)
-                }
+                        * -schuler_nav::gravity::gravity_n(gravity, truth_llh.lat, truth_llh.h),
+                    c_nb.transpose() * schuler_nav::rates::earth_rate_n(truth_llh.lat),
+                ),
             };
             let att = euler_to_rotation(truth_e);
             let mut sigma = Vect::zeros();
@@ -657,8 +653,9 @@ impl Model for Ins {
             }
             let att_sigma = att * Matrix3::from_diagonal(&Vector3::from(spec.init_att));
             let fixed_att = -(att * vec3(values, POS_ERR + 6));
-            let equivalent = |e: &TriadErrors| {
-                e.bias + (Matrix3::from_diagonal(&e.scale) + e.misalignment) * f_b
+            // The fixed errors as the equivalent biases b + (S + M) x of the signal x they see.
+            let equivalent = |e: &TriadErrors, x: &Vector3<f64>| {
+                e.bias + (Matrix3::from_diagonal(&e.scale) + e.misalignment) * x
             };
             fixed
                 .fixed_rows_mut::<3>(covariance::POS)
@@ -671,10 +668,10 @@ impl Model for Ins {
                 .copy_from(&fixed_att);
             fixed
                 .fixed_rows_mut::<3>(covariance::BA)
-                .copy_from(&equivalent(&accel));
+                .copy_from(&equivalent(&accel, &f_b));
             fixed
                 .fixed_rows_mut::<3>(covariance::BG)
-                .copy_from(&gyro.bias);
+                .copy_from(&equivalent(&gyro, &w_b));
             let noise = Noise {
                 vrw: spec.accel.random_walk,
                 arw: spec.gyro.random_walk,

@@ -43,9 +43,11 @@ fn sigmas(c: &Coupled) -> [f64; 3] {
 /// One deterministic source at a time, ideal IMU: σ_N and σ_E at 1 h are |δN| and |δE|.
 #[test]
 fn the_predicted_sigma_of_a_deterministic_error_is_its_magnitude() {
-    let sources: [(&str, f64); 4] = [
+    let sources: [(&str, f64); 5] = [
         ("accel_bias_x", 1e-4),
         ("gyro_bias_y", 0.01f64.to_radians() / 3600.0),
+        // Earth rate on a 1e-3 scale factor: the equivalent bias of 0.0094 °/h north.
+        ("gyro_scale_x", 1e-3),
         ("att_err_pitch", 1e-4),
         ("vel_err_n", 1.0),
     ];
