@@ -71,7 +71,7 @@
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -85,7 +85,7 @@ use crate::csv;
 use crate::flight::{
     DEFAULT_STEP, Flight, FlyScenario, FmuSource, Overrides, default_fmu_dir, shipped_fmu,
 };
-use crate::fly::{NM, position_error};
+use crate::fly::{NM, position_error, progress_wanted, remove_if_there};
 use crate::master::{Algorithm, Master, Value, VarRef};
 use crate::plot::{Band, Figure, Line, PALETTE, Panel, escape};
 use crate::report::human;
@@ -951,14 +951,6 @@ pub struct Outcome {
     pub files: Vec<PathBuf>,
 }
 
-fn remove_if_there(p: &Path) -> Result<()> {
-    match std::fs::remove_file(p) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(e) => bail!("cannot remove the stale {}: {e}", p.display()),
-    }
-}
-
 fn remove_stale(dir: &Path) -> Result<()> {
     for f in RESULT_FILES.iter().chain([&PARTIAL]) {
         remove_if_there(&dir.join(f))?;
@@ -1091,7 +1083,7 @@ pub fn batch(a: &BatchArgs) -> Result<Outcome> {
         .min(pending.len())
         .max(1);
     let mut progress = Progress {
-        enabled: !a.quiet && std::io::stderr().is_terminal(),
+        enabled: progress_wanted(a.quiet),
         began: Instant::now(),
         last: None,
     };

@@ -70,7 +70,7 @@ use anyhow::{Context, Result, anyhow, bail};
 use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use toml::Value as Toml;
 
-use crate::fmu::{Fmu, closest_names};
+use crate::fmu::{Fmu, did_you_mean};
 use crate::master::{Algorithm, Kind, Options, System, VarRef};
 use crate::package;
 
@@ -394,12 +394,7 @@ impl FlyScenario {
             bail!("scenario file {arg} not found");
         }
         let names: Vec<&str> = BUILT_IN.iter().map(|(n, _)| *n).collect();
-        let close = closest_names(arg, names.iter().copied());
-        let hint = if close.is_empty() {
-            String::new()
-        } else {
-            format!("did you mean {}? ", close.join(", "))
-        };
+        let hint = did_you_mean(arg, names.iter().copied());
         bail!(
             "unknown scenario \"{arg}\" ({hint}built in: {}; or the path of a scenario file)",
             names.join(", ")
@@ -562,12 +557,7 @@ impl FlyScenario {
                 continue;
             }
             let Toml::Table(t) = v else {
-                let close = closest_names(key, TOP_KEYS.iter().copied());
-                let hint = if close.is_empty() {
-                    String::new()
-                } else {
-                    format!("did you mean {}? ", close.join(", "))
-                };
+                let hint = did_you_mean(key, TOP_KEYS.iter().copied());
                 bail!(located(
                     &spans.key(key),
                     format!(
@@ -579,12 +569,7 @@ impl FlyScenario {
             };
             if !fmus.iter().any(|(n, _, _)| n == key) {
                 let names: Vec<&str> = fmus.iter().map(|(n, _, _)| n.as_str()).collect();
-                let close = closest_names(key, names.iter().copied());
-                let hint = if close.is_empty() {
-                    String::new()
-                } else {
-                    format!("did you mean {}? ", close.join(", "))
-                };
+                let hint = did_you_mean(key, names.iter().copied());
                 bail!(located(
                     &spans.key(key),
                     format!(
@@ -1114,12 +1099,7 @@ fn check_grade(g: &str, at: &Option<Location>) -> Result<()> {
     if IMU_GRADES.contains(&g) {
         return Ok(());
     }
-    let close = closest_names(g, IMU_GRADES.iter().copied());
-    let hint = if close.is_empty() {
-        String::new()
-    } else {
-        format!("did you mean {}? ", close.join(", "))
-    };
+    let hint = did_you_mean(g, IMU_GRADES.iter().copied());
     Err(located(
         at,
         format!(

@@ -214,7 +214,6 @@ pub struct Flown {
     pub summary: Summary,
     pub dir: PathBuf,
     pub csv: PathBuf,
-    pub summary_file: PathBuf,
     pub report: PathBuf,
     pub plots: Vec<PathBuf>,
 }
@@ -400,7 +399,6 @@ pub fn fly(flight: &Flight, dir: &Path, progress: bool) -> Result<Flown> {
         summary,
         dir: dir.to_path_buf(),
         csv: csv_path,
-        summary_file: summary_path,
         report: report_path,
         plots,
     })
@@ -451,7 +449,8 @@ pub fn closing_lines(f: &Flown) -> String {
     t
 }
 
-fn remove_if_there(p: &Path) -> Result<()> {
+/// Removes a file; one already gone is fine (stale outputs of an earlier run).
+pub(crate) fn remove_if_there(p: &Path) -> Result<()> {
     match std::fs::remove_file(p) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
@@ -472,7 +471,16 @@ mod tests {
         assert!((e[0] - 1e-6 * (r_n + h)).abs() < 1e-6);
         assert!((e[1] - 2e-6 * (r_e + h) * lat.cos()).abs() < 1e-6);
         assert_eq!(e[2], -3.0);
-        assert!((e[3] - e[0].hypot(e[1])).abs() < 1e-12);
+        // The horizontal error from WGS-84 typed here (not schuler_nav's radii): ≈ 10.2028 m.
+        // 1e-9 m is far above rounding (~1e-14 m) and far below any real slip (a swapped
+        // radius or a missing h is ~1e-2 m, a missing cos lat metres).
+        let (a, f) = (6_378_137.0, 1.0 / 298.257_223_563);
+        let e2 = f * (2.0 - f);
+        let w = (1.0 - e2 * lat.sin().powi(2)).sqrt();
+        let north = 1e-6 * (a * (1.0 - e2) / w.powi(3) + h);
+        let east = 2e-6 * (a / w + h) * lat.cos();
+        let horizontal = (north * north + east * east).sqrt();
+        assert!((e[3] - horizontal).abs() < 1e-9, "{} vs {horizontal}", e[3]);
         // Across the antimeridian the longitude difference is the short way round.
         let pi = std::f64::consts::PI;
         let e = position_error([0.0, pi - 1e-7, 0.0], [0.0, -pi + 1e-7, 0.0]);

@@ -180,6 +180,16 @@ pub fn closest_names<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) 
         .collect()
 }
 
+/// `did you mean A, B? ` for a message's parenthesis, or nothing when no name is close.
+pub fn did_you_mean<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> String {
+    let close = closest_names(name, candidates);
+    if close.is_empty() {
+        String::new()
+    } else {
+        format!("did you mean {}? ", close.join(", "))
+    }
+}
+
 fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
     let mut prev: Vec<usize> = (0..=b.len()).collect();

@@ -1030,14 +1030,6 @@ impl<'a> Master<'a> {
         &self.outputs.names
     }
 
-    /// The instance names in the order they are stepped.
-    pub fn step_order(&self) -> Vec<&str> {
-        self.step_order
-            .iter()
-            .map(|&i| self.units[i].name.as_str())
-            .collect()
-    }
-
     pub fn options(&self) -> &Options {
         &self.options
     }

@@ -218,10 +218,13 @@ fn comment(s: &str) -> String {
     t
 }
 
+/// The SI base units, in the order of [`base_unit`]'s exponents and of SSP's `BaseUnit`
+/// attributes.
+const SYMBOLS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+
 /// SI base-unit exponents (kg, m, s, A, K, mol, cd, rad) of a unit written like `m/s2`,
 /// `rad/s` or `1`; `None` for a unit this does not know.
 pub fn base_unit(unit: &str) -> Option<[i32; 8]> {
-    const SYMBOLS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
     let mut exps = [0i32; 8];
     if unit == "1" {
         return Some(exps);
@@ -376,7 +379,6 @@ pub fn ssd_xml(ssd: &Ssd) -> Result<String> {
     writeln!(x, "  </ssd:System>")?;
     if !units.is_empty() {
         writeln!(x, "  <ssd:Units>")?;
-        const SYMBOLS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
         for u in &units {
             let exps = base_unit(u).expect("only known units are written");
             let attrs: String = SYMBOLS
