@@ -5,8 +5,9 @@
 //! propagation keeps it Φx₀(Φx₀)ᵀ: the predicted σ of each position component is then the
 //! magnitude of the error the linear model predicts, so σ_N, σ_E must match |δN|, |δE| of
 //! the nonlinear INS as closely as the error model holds (errors of 100 m – 1.5 km against an
-//! earth radius: the nonlinearity is ~1e-4). The bound is 5%; measured: ≤ 0.41%,
-//! mostly because the error model gives both horizontal channels the Schuler frequency of
+//! earth radius: the nonlinearity is ~1e-4). The bound is 5%; measured: ≤ 0.41% for
+//! biases and initial errors (≤ 1.0% for a gyro scale factor in flight, whose equivalent bias
+//! the model takes from the signals at rest, without the transport rate), mostly because the error model gives both horizontal channels the Schuler frequency of
 //! R = √(R_N R_E) while the north channel runs at g/R_N (R_N is 0.13% shorter: +0.36% on σ_N
 //! of an accelerometer bias at 1 h).
 
