@@ -37,6 +37,7 @@ type LoggerFn = unsafe extern "C" fn(
 );
 
 /// The importer's logger, bound to one instance.
+#[derive(Clone)]
 struct Logger {
     callback: LoggerFn,
     env: fmi2ComponentEnvironment,
@@ -74,15 +75,7 @@ pub struct Component<M: Model> {
 
 /// Tags a component with its model so that a foreign pointer is refused, not used.
 const fn magic<M: Model>() -> u64 {
-    let bytes = M::MODEL_IDENTIFIER.as_bytes();
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut i = 0;
-    while i < bytes.len() {
-        h ^= bytes[i] as u64;
-        h = h.wrapping_mul(0x0100_0000_01b3);
-        i += 1;
-    }
-    h
+    serialize::fnv64(M::MODEL_IDENTIFIER.as_bytes())
 }
 
 impl<M: Model> Component<M> {
@@ -266,11 +259,8 @@ pub unsafe fn instantiate<M: Model>(
         };
         let comp = Box::new(Component::<M> {
             magic: magic::<M>(),
-            logger: Logger {
-                callback,
-                env: functions.componentEnvironment,
-                name: CString::new(name).expect("from a C string"),
-            },
+            // The logger that reports refusals, already bound to this (non-empty) name.
+            logger: logger.clone(),
             instance: Instance::new(name.to_owned(), resources.clone(), logging_on != 0),
             strings: Vec::new(),
         });
@@ -580,14 +570,24 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         with::<M>(c, F, |comp| {
             let out = slice_mut(state, 1, F, "FMUstate")?;
             let snapshot = comp.instance.snapshot()?;
-            if out[0].is_null() {
-                out[0] = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-            } else {
-                // FMI 2.0.4 §2.1.8: a non-NULL state is overwritten in place.
-                *(out[0] as *mut Snapshot<M>) = snapshot;
-            }
+            store_snapshot::<M>(&mut out[0], snapshot);
             Ok(())
         })
+    }
+}
+
+/// Stores `snapshot` into `*state`: a new one for a NULL state, otherwise, as FMI 2.0.4 §2.1.8
+/// requires, the state given is overwritten in place.
+///
+/// # Safety
+/// `*state` NULL or a state this FMU returned for `M` and not yet freed.
+unsafe fn store_snapshot<M: Model>(state: &mut fmi2FMUstate, snapshot: Snapshot<M>) {
+    if state.is_null() {
+        *state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+    } else {
+        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module, so the old
+        // snapshot is dropped and the new one written in its place.
+        unsafe { *(*state as *mut Snapshot<M>) = snapshot };
     }
 }
 
@@ -699,11 +699,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             let out = slice_mut(state, 1, F, "FMUstate")?;
             let snapshot = serialize::deserialize::<M>(bytes)
                 .map_err(|e| Failure::error(format!("{F}: {e}")))?;
-            if out[0].is_null() {
-                out[0] = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-            } else {
-                *(out[0] as *mut Snapshot<M>) = snapshot;
-            }
+            store_snapshot::<M>(&mut out[0], snapshot);
             Ok(())
         })
     }

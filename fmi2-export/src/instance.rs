@@ -308,12 +308,9 @@ impl<M: Model> Instance<M> {
             if self.core.stale_outputs {
                 self.refresh(vrs);
             }
-            for (o, &vr) in out.iter_mut().zip(vrs) {
-                *o = self.core.values.real(vr);
-            }
-            return Ok(());
+        } else {
+            self.prepare_get("fmi2GetReal", vrs, VarType::Real)?;
         }
-        self.prepare_get("fmi2GetReal", vrs, VarType::Real)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.core.values.real(vr);
         }

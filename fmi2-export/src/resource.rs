@@ -26,11 +26,7 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
             "fmuResourceLocation \"{uri}\" does not hold an absolute path"
         ));
     }
-    let mut decoded = decode(path, uri)?;
-    while decoded.len() > 1 && decoded.ends_with('/') {
-        decoded.pop();
-    }
-    Ok(PathBuf::from(decoded))
+    Ok(PathBuf::from(decode(path, uri)?))
 }
 
 fn decode(s: &str, uri: &str) -> Result<String, String> {

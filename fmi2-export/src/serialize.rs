@@ -9,12 +9,15 @@ const MAGIC: &[u8; 8] = b"SCHULER1";
 const HEADER: usize = 8 + 16 + 8;
 const TRAILER: usize = 8;
 
-/// FNV-1a, 64 bit: enough to catch corruption, not meant against forgery.
-fn fnv64(bytes: &[u8]) -> u64 {
+/// FNV-1a, 64 bit: enough to catch corruption, not meant against forgery. A `const fn` (hence
+/// the `while` loop) because it also tags components, see `abi::magic`.
+pub(crate) const fn fnv64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= u64::from(b);
+    let mut i = 0;
+    while i < bytes.len() {
+        h ^= bytes[i] as u64;
         h = h.wrapping_mul(0x0100_0000_01b3);
+        i += 1;
     }
     h
 }

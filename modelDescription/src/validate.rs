@@ -10,8 +10,8 @@ use crate::names::{
 };
 use crate::structure::is_initial_unknown;
 use crate::{
-    Causality, Initial, ModelDescription, ScalarVariable, Unknown, VariableKind, allowed_initials,
-    is_valid_combination,
+    Causality, Error, Initial, ModelDescription, ScalarVariable, Unknown, VariableKind,
+    allowed_initials, is_valid_combination,
 };
 
 pub(crate) fn problems(md: &ModelDescription) -> Vec<String> {
@@ -30,11 +30,14 @@ fn variable_label(v: &ScalarVariable) -> String {
 }
 
 fn check_xml_chars(p: &mut Vec<String>, location: &str, s: &str) {
-    if let Some(c) = illegal_xml_char(s) {
-        p.push(format!(
-            "{location}: character U+{:04X} cannot appear in XML 1.0",
-            u32::from(c)
-        ));
+    if let Some(character) = illegal_xml_char(s) {
+        p.push(
+            Error::IllegalCharacter {
+                location: location.to_owned(),
+                character,
+            }
+            .to_string(),
+        );
     }
 }
 

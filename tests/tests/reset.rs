@@ -40,6 +40,7 @@ fn sequence(inst: &Instance) -> Outputs {
 fn dirty(inst: &Instance) {
     inst.set_real_ok(vr::K, 5.0);
     inst.set_real_ok(vr::X0, -3.0);
+    inst.set_string_ok(vr::METHOD, "euler");
     inst.set_integer_ok(vr::SUBSTEPS, 17);
     inst.ok(inst.setup_experiment(10.0, None), "fmi2SetupExperiment");
     inst.ok(
