@@ -156,6 +156,9 @@ pub(crate) struct Port<A: Access> {
     /// Outputs read only by FMUs stepped every n-th point ([`crate::System::step_every`]):
     /// read when one of those steps next.
     pub(crate) sampled: Get,
+    /// `always` then `sampled`, as they sit side by side in the buffer: read in one call
+    /// when both are due (a call less for the source at each of its samplers' steps).
+    pub(crate) both: Vec<u32>,
     /// Inputs set before each step, one group per source FMU.
     pub(crate) sets: Vec<SetGroup<A>>,
 }
@@ -165,6 +168,7 @@ impl<A: Access> Default for Port<A> {
         Port {
             always: Get::default(),
             sampled: Get::default(),
+            both: Vec::new(),
             sets: Vec::new(),
         }
     }
@@ -299,7 +303,7 @@ impl<A: Access> Port<A> {
     }
 
     /// Reads the outputs not read since the FMU came to point `at`: the sampled ones only when
-    /// `sampled`.
+    /// `sampled`, in one call with the others when both are due.
     #[inline(always)]
     fn pull(
         &mut self,
@@ -309,11 +313,24 @@ impl<A: Access> Port<A> {
         at: usize,
         sampled: bool,
     ) -> Result<bool> {
-        let mut read = Self::pull_get(&mut self.always, inst, b, (fmu, t), at)?;
-        if sampled {
-            read |= Self::pull_get(&mut self.sampled, inst, b, (fmu, t), at)?;
+        if !sampled {
+            return Self::pull_get(&mut self.always, inst, b, (fmu, t), at);
         }
-        Ok(read)
+        if self.always.read_at != at
+            && self.sampled.read_at != at
+            && !self.always.vrs.is_empty()
+            && !self.sampled.vrs.is_empty()
+        {
+            let offset = self.always.offset;
+            let out = &mut A::buffer_mut(b)[offset..offset + self.both.len()];
+            let r = A::get(inst, &self.both, out);
+            check(r, inst, fmu, A::GET, t)?;
+            self.always.read_at = at;
+            self.sampled.read_at = at;
+            return Ok(true);
+        }
+        let read = Self::pull_get(&mut self.always, inst, b, (fmu, t), at)?;
+        Ok(Self::pull_get(&mut self.sampled, inst, b, (fmu, t), at)? || read)
     }
 
     #[inline(always)]
@@ -393,6 +410,9 @@ pub(crate) struct Unit {
     pub(crate) every: usize,
     /// The `every` of the FMUs that read the sampled outputs.
     pub(crate) sampled_by: Vec<usize>,
+    /// Per entry of `sampled_by`, the next point at which such a reader steps: counted
+    /// rather than found by division on every step.
+    pub(crate) sampled_next: Vec<usize>,
     /// The communication point the instance is at, in a run.
     pub(crate) at: usize,
     /// Whether any input reads an output of it.
@@ -406,12 +426,6 @@ pub(crate) struct Unit {
     pub(crate) rec_string: Vec<(u32, usize)>,
 }
 
-/// Whether an FMU stepped every `every`-th point steps at point `i` of `steps`.
-#[inline]
-pub(crate) fn due(every: usize, i: usize, steps: usize) -> bool {
-    every == 1 || i.is_multiple_of(every) || i == steps
-}
-
 impl Unit {
     pub(crate) fn new(name: &str, index: usize) -> Unit {
         Unit {
@@ -419,6 +433,7 @@ impl Unit {
             index,
             every: 1,
             sampled_by: Vec::new(),
+            sampled_next: Vec::new(),
             at: 0,
             pulls: false,
             real: Port::default(),
@@ -440,12 +455,14 @@ impl Unit {
         self.integer.unread();
         self.boolean.unread();
         self.at = 0;
+        self.sampled_next.clone_from(&self.sampled_by);
     }
 
-    /// Whether it steps at point `i` of `steps`.
+    /// Whether it steps at point `i` of `steps`: every point, or `every` points after the one
+    /// it is at (its last step, a multiple of `every`), or the stop.
     #[inline]
     pub(crate) fn due(&self, i: usize, steps: usize) -> bool {
-        due(self.every, i, steps)
+        self.every == 1 || i == self.at + self.every || i == steps
     }
 
     #[inline]
@@ -478,10 +495,19 @@ impl Unit {
         Ok(())
     }
 
-    /// Whether a reader of the sampled outputs steps at point `i` of `steps`.
+    /// Whether a reader of the sampled outputs steps at point `i` of `steps` (a multiple of
+    /// its `every`, or the stop). A run asks at every point in turn, from 1 (after
+    /// [`Unit::forget`]).
     #[inline]
-    pub(crate) fn sampled_due(&self, i: usize, steps: usize) -> bool {
-        self.sampled_by.iter().any(|&n| due(n, i, steps))
+    pub(crate) fn sampled_due(&mut self, i: usize, steps: usize) -> bool {
+        let mut due = false;
+        for (next, &every) in self.sampled_next.iter_mut().zip(&self.sampled_by) {
+            if *next == i {
+                *next += every;
+                due = true;
+            }
+        }
+        due || (i == steps && !self.sampled_by.is_empty())
     }
 
     /// Steps from the point it is at to point `i`, at time `t1`.
