@@ -496,8 +496,9 @@ impl Unit {
     }
 
     /// Whether a reader of the sampled outputs steps at point `i` of `steps` (a multiple of
-    /// its `every`, or the stop). A run asks at every point in turn, from 1 (after
-    /// [`Unit::forget`]).
+    /// its `every`, or the stop). A run asks at consecutive points after [`Unit::forget`]
+    /// (from 1 under Gauss–Seidel, from 2 under Jacobi, which asks about the next point), so
+    /// each reader's next point is met, never passed.
     #[inline]
     pub(crate) fn sampled_due(&mut self, i: usize, steps: usize) -> bool {
         let mut due = false;
