@@ -594,3 +594,38 @@ pub(crate) fn set_one(inst: &mut Slave, vr: u32, v: &Value, fmu: &str, t: f64) -
     };
     check(r, inst, fmu, call, t)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The counted due points against their definition (a multiple of `every`, or the stop),
+    /// for an FMU stepped every 3rd point and a source read by readers every 2nd and 5th,
+    /// asked at consecutive points as Gauss–Seidel (from 1) and Jacobi (from 2) ask, over
+    /// two runs (the second after `forget`).
+    #[test]
+    fn counted_due_points_are_the_multiples_and_the_stop() {
+        let steps = 31;
+        let defined = |every: usize, i: usize| i.is_multiple_of(every) || i == steps;
+        let mut stepped = Unit::new("stepped", 0);
+        stepped.every = 3;
+        let mut source = Unit::new("source", 1);
+        source.sampled_by = vec![2, 5];
+        for first in [1, 2] {
+            stepped.forget();
+            source.forget();
+            for i in first..=steps {
+                assert_eq!(stepped.due(i, steps), defined(3, i), "every 3rd at {i}");
+                if stepped.due(i, steps) {
+                    stepped.at = i;
+                }
+                let want = defined(2, i) || defined(5, i);
+                assert_eq!(source.sampled_due(i, steps), want, "read by 2, 5 at {i}");
+            }
+        }
+        // A source nobody samples is never due.
+        let mut alone = Unit::new("alone", 2);
+        alone.forget();
+        assert!((1..=steps).all(|i| !alone.sampled_due(i, steps)));
+    }
+}
