@@ -70,6 +70,10 @@ pub struct Instance<M: Model> {
     /// empty one (NaN bounds) for every other variable: the every-step `fmi2SetReal` needs two
     /// comparisons a value.
     input_ranges: Box<[[f64; 2]]>,
+    /// Per value reference, [`REAL`] and its [`Model::output_group`] for a Real variable, 0
+    /// for any other: the every-step `fmi2GetReal` checks a value reference and finds its
+    /// group with one look.
+    real_groups: Box<[u32]>,
     /// Per value reference, what the every-step Integer and Boolean calls need to know: its
     /// type, and for an Integer input its range (`None` for anything else settable or not).
     plain: Box<[Plain]>,
@@ -184,6 +188,14 @@ impl<M: Model> Instance<M> {
                         [min.max(f64::MIN), max.min(f64::MAX)]
                     }
                     _ => [f64::NAN; 2],
+                })
+                .collect(),
+            real_groups: M::VARIABLES
+                .iter()
+                .enumerate()
+                .map(|(vr, v)| match v.kind {
+                    Kind::Real { .. } => REAL | M::output_group(vr as u32),
+                    _ => 0,
                 })
                 .collect(),
             plain: M::VARIABLES
@@ -398,23 +410,23 @@ impl<M: Model> Instance<M> {
             self.ensure_model()?;
         }
         if needs_model && self.core.stale_outputs {
-            self.refresh(vrs);
+            self.refresh(groups::<M>(vrs));
         }
         Ok(())
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         // The master's every-step case, checked inline: after a step, Reals by valid vr.
-        let table = M::VARIABLES;
+        let mut groups = 0;
         let plain = self.core.state == State::StepComplete
             && vrs.iter().all(|&vr| {
-                table
-                    .get(vr as usize)
-                    .is_some_and(|v| matches!(v.kind, Kind::Real { .. }))
+                let g = self.real_groups.get(vr as usize).copied().unwrap_or(0);
+                groups |= g;
+                g != 0
             });
         if plain {
             if self.core.stale_outputs {
-                self.refresh(vrs);
+                self.refresh(groups & !REAL);
             }
         } else {
             self.prepare_get(self.names.get_real, vrs, VarType::Real)?;
@@ -446,7 +458,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<()> {
         if self.plain(vrs, ok) {
             if self.core.stale_outputs {
-                self.refresh(vrs);
+                self.refresh(groups::<M>(vrs));
             }
             Ok(())
         } else {
@@ -666,9 +678,9 @@ impl<M: Model> Instance<M> {
         Failure::error(format!("{}: model not initialized", self.names.do_step))
     }
 
-    fn refresh(&mut self, vrs: &[u32]) {
+    fn refresh(&mut self, groups: u32) {
         self.core.stale_outputs = match &mut self.core.model {
-            Some(model) => !model.refresh_outputs(&mut self.core.values, vrs),
+            Some(model) => !model.refresh_outputs(&mut self.core.values, groups),
             None => false,
         };
     }
@@ -683,6 +695,14 @@ impl<M: Model> Instance<M> {
         self.core.clone_from(snapshot);
         Ok(())
     }
+}
+
+/// The bit of [`Instance::real_groups`] that says Real (no [`Model::output_group`] uses it).
+const REAL: u32 = 1 << 31;
+
+/// The [`Model::output_group`]s of `vrs`, ORed.
+fn groups<M: Model>(vrs: &[u32]) -> u32 {
+    vrs.iter().fold(0, |g, &vr| g | M::output_group(vr)) & !REAL
 }
 
 #[inline]

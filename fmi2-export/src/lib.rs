@@ -89,13 +89,21 @@ pub trait Model: Sized + Clone + serde::Serialize + serde::de::DeserializeOwned 
     /// read the outputs there. The table of [`crate::status`] gives every mapping.
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<Done, Failure>;
 
+    /// The group of outputs that [`Model::refresh_outputs`] computes a variable in, as a bit
+    /// (bits 0–30); 0 for one in no group. The FMI layer ORs the groups of the value
+    /// references a get asks for in the pass that checks them.
+    fn output_group(_vr: u32) -> u32 {
+        0
+    }
+
     /// Writes outputs computed only when read, so that a master that reads a model's outputs
     /// only at its output interval, or only some of them, does not pay for all at every step.
     ///
-    /// Called after a step, before an `fmi2GetXXX` that reads outputs, with the value
-    /// references asked for; it must write at least those. Returns whether every output is now
-    /// current: until it does, the next read calls it again.
-    fn refresh_outputs(&mut self, _values: &mut Values, _vrs: &[u32]) -> bool {
+    /// Called after a step, before an `fmi2GetXXX` that reads outputs, with the
+    /// [`Model::output_group`]s of the value references asked for ORed together; it must
+    /// write at least those groups (a model without groups: all its outputs). Returns whether
+    /// every output is now current: until it does, the next read calls it again.
+    fn refresh_outputs(&mut self, _values: &mut Values, _groups: u32) -> bool {
         true
     }
 }

@@ -525,7 +525,7 @@ impl Model for Ins {
         Ok(Done::Ok)
     }
 
-    fn refresh_outputs(&mut self, values: &mut Values, _vrs: &[u32]) -> bool {
+    fn refresh_outputs(&mut self, values: &mut Values, _groups: u32) -> bool {
         self.write(values);
         true
     }

@@ -175,7 +175,7 @@ impl Model for Motion {
         Ok(Done::Ok)
     }
 
-    fn refresh_outputs(&mut self, values: &mut Values, _vrs: &[u32]) -> bool {
+    fn refresh_outputs(&mut self, values: &mut Values, _groups: u32) -> bool {
         if !self.fresh {
             self.write(values);
             self.fresh = true;

@@ -382,14 +382,15 @@ impl Model for Truth {
 
     /// Only the groups read are evaluated: a master feeding an INS reads the increments and
     /// the altitude, seven of the 28 series.
-    fn refresh_outputs(&mut self, values: &mut Values, vrs: &[u32]) -> bool {
-        let mut wanted = 0;
-        for &vr in vrs {
-            if let Some(&g) = GROUP_OF.get(vr.wrapping_sub(FIRST_OUTPUT) as usize) {
-                wanted |= g;
-            }
-        }
-        let due = wanted & !self.fresh;
+    fn output_group(vr: u32) -> u32 {
+        GROUP_OF
+            .get(vr.wrapping_sub(FIRST_OUTPUT) as usize)
+            .map_or(0, |&g| u32::from(g))
+    }
+
+    fn refresh_outputs(&mut self, values: &mut Values, groups: u32) -> bool {
+        // Every group fits in the bits of a u8 (`group::ALL`).
+        let due = groups as u8 & !self.fresh;
         if due != 0 {
             let mut sample = Sample::default();
             self.trajectory.sample_groups(self.t, due, &mut sample);
