@@ -380,14 +380,15 @@ impl Model for Truth {
         Ok(Done::Ok)
     }
 
-    /// Only the groups read are evaluated: a master feeding an INS reads the increments and
-    /// the altitude, seven of the 28 series.
+    /// The trajectory's [`group`] of an output (see `GROUPS`).
     fn output_group(vr: u32) -> u32 {
         GROUP_OF
             .get(vr.wrapping_sub(FIRST_OUTPUT) as usize)
             .map_or(0, |&g| u32::from(g))
     }
 
+    /// Only the groups read are evaluated: a master feeding an INS reads the increments and
+    /// the altitude, seven of the 28 series.
     fn refresh_outputs(&mut self, values: &mut Values, groups: u32) -> bool {
         // Every group fits in the bits of a u8 (`group::ALL`).
         let due = groups as u8 & !self.fresh;
