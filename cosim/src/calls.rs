@@ -156,8 +156,9 @@ pub(crate) struct Port<A: Access> {
     /// Outputs read only by FMUs stepped every n-th point ([`crate::System::step_every`]):
     /// read when one of those steps next.
     pub(crate) sampled: Get,
-    /// `always` then `sampled`, as they sit side by side in the buffer: read in one call
-    /// when both are due (a call less for the source at each of its samplers' steps).
+    /// `always` then `sampled`, as they sit side by side in the buffer, when neither is
+    /// empty (else empty): read in one call when both are due (a call less for the source at
+    /// each of its samplers' steps).
     pub(crate) both: Vec<u32>,
     /// Inputs set before each step, one group per source FMU.
     pub(crate) sets: Vec<SetGroup<A>>,
@@ -316,11 +317,7 @@ impl<A: Access> Port<A> {
         if !sampled {
             return Self::pull_get(&mut self.always, inst, b, (fmu, t), at);
         }
-        if self.always.read_at != at
-            && self.sampled.read_at != at
-            && !self.always.vrs.is_empty()
-            && !self.sampled.vrs.is_empty()
-        {
+        if !self.both.is_empty() && self.always.read_at != at && self.sampled.read_at != at {
             let offset = self.always.offset;
             let out = &mut A::buffer_mut(b)[offset..offset + self.both.len()];
             let r = A::get(inst, &self.both, out);

@@ -392,7 +392,9 @@ impl<'a> Master<'a> {
             p.always.offset = buffer.len();
             p.sampled.offset = p.always.offset + p.always.vrs.len();
             buffer.resize(p.sampled.offset + p.sampled.vrs.len(), A::T::default());
-            p.both = [&p.always.vrs[..], &p.sampled.vrs[..]].concat();
+            if !p.always.vrs.is_empty() && !p.sampled.vrs.is_empty() {
+                p.both = [&p.always.vrs[..], &p.sampled.vrs[..]].concat();
+            }
         }
         for u in &mut units {
             u.pulls = [&u.real.always.vrs, &u.real.sampled.vrs]

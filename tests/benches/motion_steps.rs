@@ -277,14 +277,10 @@ fn schuler_fly(
         return totals(&text).expect("callgrind totals") as f64;
     }
     let summary = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
-    let key = "\"wall_time_s\":";
-    let at = summary.find(key).expect("wall_time_s in summary.json") + key.len();
-    summary[at..]
-        .trim_start()
-        .split(|c: char| c == ',' || c == '}' || c.is_whitespace())
-        .next()
-        .and_then(|v| v.parse().ok())
-        .expect("wall_time_s a number")
+    let summary: serde_json::Value = serde_json::from_str(&summary).expect("summary.json is JSON");
+    summary["wall_time_s"]
+        .as_f64()
+        .expect("wall_time_s a number in summary.json")
 }
 
 /// The total a callgrind output file counted.
