@@ -53,7 +53,7 @@ fn vec3(values: &Values, vrs: [u32; 3]) -> Vector3<f64> {
 /// the Euler rates.
 fn on_platform(cmd: &Command) -> (Vector3<f64>, Vector3<f64>) {
     let a = Attitude::of(&cmd.euler);
-    let f = a.r.transpose() * (cmd.acc - Vector3::new(0.0, 0.0, G0));
+    let f = a.to_moving(&(cmd.acc - Vector3::new(0.0, 0.0, G0)));
     (f, a.body_rate(&cmd.euler_rate))
 }
 

@@ -34,12 +34,21 @@ pub const BASE_ANGLES_DEG: [f64; 6] = [-15.0, 15.0, 105.0, 135.0, 225.0, 255.0];
 pub const PLATFORM_ANGLES_DEG: [f64; 6] = [-45.0, 45.0, 75.0, 165.0, 195.0, 285.0];
 
 /// `(sin x, cos x)`: for |x| ≤ π/4, the range of a platform's angles, from their Taylor
-/// series in Horner form (to x¹⁵ and x¹⁶: the first term left out is below 7e-17 of the
-/// result there, and the platform computes these three times a frame); beyond, the standard
-/// library's.
+/// series in Horner form, as few terms as the size of x needs (the platform computes these
+/// three times a frame, and its angles are mostly a few degrees); beyond, the standard
+/// library's. The first term left out, relative to the result, is at most:
+///
+/// | \|x\| up to | sin to | cos to | sin's next | cos's next |
+/// | --- | --- | --- | --- | --- |
+/// | 1/32 | x⁷ | x⁶ | x⁸/9! < 2.6e-18 | x⁸/8! < 2.3e-17 |
+/// | 1/8 | x⁹ | x¹⁰ | x¹⁰/11! < 2.4e-17 | x¹²/12! < 3.1e-20 |
+/// | π/4 | x¹⁵ | x¹⁶ | x¹⁶/17! < 7e-17 | x¹⁸/18! < 2e-18 |
+///
+/// all below half an ulp (1.1e-16), so the rounding of the sums is what is left.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if x.abs() > std::f64::consts::FRAC_PI_4 {
+    let a = x.abs();
+    if a > std::f64::consts::FRAC_PI_4 {
         return x.sin_cos();
     }
     if x == 0.0 {
@@ -57,6 +66,16 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         f
     };
     let x2 = x * x;
+    if a <= 1.0 / 32.0 {
+        let sin = x + x * x2 * (-F[3] + x2 * (F[5] + x2 * (-F[7])));
+        let cos = 1.0 + x2 * (-F[2] + x2 * (F[4] + x2 * (-F[6])));
+        return (sin, cos);
+    }
+    if a <= 0.125 {
+        let sin = x + x * x2 * (-F[3] + x2 * (F[5] + x2 * (-F[7] + x2 * F[9])));
+        let cos = 1.0 + x2 * (-F[2] + x2 * (F[4] + x2 * (-F[6] + x2 * (F[8] + x2 * (-F[10])))));
+        return (sin, cos);
+    }
     let sin = x + x
         * x2
         * (-F[3]
@@ -70,13 +89,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
-/// A 3-2-1 attitude's rotation and what converts its Euler rates to body rates, from one set
-/// of sines and cosines.
+/// A 3-2-1 attitude by the sines and cosines of its angles: its rotation, the rotation of one
+/// vector, and what converts its Euler rates to body rates, from one set of them.
 pub struct Attitude {
-    /// `R = Rz(ψ)·Ry(θ)·Rx(φ)`: P (or body) into B (or NED).
-    pub r: Matrix3<f64>,
-    /// sin φ, cos φ, sin θ, cos θ.
-    sc: [f64; 4],
+    /// sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ.
+    sc: [f64; 6],
 }
 
 impl Attitude {
@@ -85,7 +102,16 @@ impl Attitude {
         let (sr, cr) = sin_cos(euler.x);
         let (sp, cp) = sin_cos(euler.y);
         let (sy, cy) = sin_cos(euler.z);
-        let r = Matrix3::new(
+        Attitude {
+            sc: [sr, cr, sp, cp, sy, cy],
+        }
+    }
+
+    /// `R = Rz(ψ)·Ry(θ)·Rx(φ)`: P (or body) into B (or NED).
+    #[inline]
+    pub fn r(&self) -> Matrix3<f64> {
+        let [sr, cr, sp, cp, sy, cy] = self.sc;
+        Matrix3::new(
             cy * cp,
             cy * sp * sr - sy * cr,
             cy * sp * cr + sy * sr,
@@ -95,17 +121,22 @@ impl Attitude {
             -sp,
             cp * sr,
             cp * cr,
-        );
-        Attitude {
-            r,
-            sc: [sr, cr, sp, cp],
-        }
+        )
+    }
+
+    /// `Rᵀ·v`, B into P, as `Rx(φ)ᵀ·Ry(θ)ᵀ·Rz(ψ)ᵀ·v`: for one vector, cheaper than forming R.
+    #[inline]
+    pub fn to_moving(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        let [sr, cr, sp, cp, sy, cy] = self.sc;
+        let (x1, y1) = (cy * v.x + sy * v.y, cy * v.y - sy * v.x);
+        let (x2, z2) = (cp * x1 - sp * v.z, sp * x1 + cp * v.z);
+        Vector3::new(x2, cr * y1 + sr * z2, cr * z2 - sr * y1)
     }
 
     /// Body rates from the Euler angle rates: `ω = E(φ, θ)·(φ', θ', ψ')`.
     #[inline]
     pub fn body_rate(&self, rate: &Vector3<f64>) -> Vector3<f64> {
-        let [sr, cr, sp, cp] = self.sc;
+        let [sr, cr, sp, cp, ..] = self.sc;
         Vector3::new(
             rate.x - rate.z * sp,
             rate.y * cr + rate.z * sr * cp,
@@ -168,7 +199,7 @@ impl Geometry {
 
     /// The inverse kinematics: the six leg lengths of a pose.
     pub fn legs(&self, pos: &Vector3<f64>, euler: &Vector3<f64>) -> [f64; 6] {
-        self.leg_vectors(pos, &Attitude::of(euler).r)
+        self.leg_vectors(pos, &Attitude::of(euler).r())
             .map(|v| v.norm())
     }
 
@@ -215,7 +246,7 @@ impl Geometry {
         }
         let (pos, euler) = (pos * scale, e * scale);
         let a = Attitude::of(&euler);
-        let r = a.r;
+        let r = a.r();
         let w = r * a.body_rate(&(rate * scale));
         let v = vel * scale;
         let vectors = self.leg_vectors(&pos, &r);
@@ -239,15 +270,19 @@ mod tests {
 
     #[test]
     fn the_platform_s_sines_and_cosines_are_the_standard_library_s_to_two_ulp() {
-        // A million angles over ±π/4 (the series) and some beyond (the library's own); the
+        // Three million angles over ±π/4 (the series) and some beyond (the library's own); the
         // distance in representable numbers (same signs throughout, so the bits' distance).
         let ulps = |a: f64, b: f64| (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs();
         let mut worst = 0;
-        for k in -500_000..=500_000 {
-            let x = k as f64 * (std::f64::consts::FRAC_PI_4 / 500_000.0);
-            let (s, c) = sin_cos(x);
-            let (s0, c0) = x.sin_cos();
-            worst = worst.max(ulps(s, s0)).max(ulps(c, c0));
+        // Each tier of the series over its whole range, the small ones as densely as the
+        // largest; the tiers' edges 1/32 and 1/8 fall on the grid.
+        for top in [1.0 / 32.0, 0.125, std::f64::consts::FRAC_PI_4] {
+            for k in -500_000..=500_000 {
+                let x = k as f64 * (top / 500_000.0);
+                let (s, c) = sin_cos(x);
+                let (s0, c0) = x.sin_cos();
+                worst = worst.max(ulps(s, s0)).max(ulps(c, c0));
+            }
         }
         assert!(worst <= 2, "{worst} ulp");
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
@@ -266,6 +301,24 @@ mod tests {
             (1.2, 1.9),
             25f64.to_radians(),
         )
+    }
+
+    #[test]
+    fn a_vector_taken_into_the_moving_frame_is_the_rotation_s_transpose_applied() {
+        // R from its elementary rotations (nalgebra's, independent of `r()`), and Rᵀ·v from
+        // `to_moving` against it, over angles of every tier of the series and beyond.
+        let v = Vector3::new(0.3, -9.7, 1.2);
+        for (i, &x) in [-1.2, -0.5, -0.1, -0.02, 0.0, 0.01, 0.07, 0.6, 2.5]
+            .iter()
+            .enumerate()
+        {
+            let e = Vector3::new(x, -0.7 * x, 0.3 + x);
+            let want = nalgebra::Rotation3::from_euler_angles(e.x, e.y, e.z);
+            let a = Attitude::of(&e);
+            assert!((a.r() - want.matrix()).abs().max() < 1e-15, "case {i}");
+            let d = a.to_moving(&v) - want.inverse() * v;
+            assert!(d.abs().max() < 1e-14, "case {i}: {d}");
+        }
     }
 
     #[test]
