@@ -83,6 +83,18 @@ pub struct Command {
     pub euler_rate: Vector3<f64>,
 }
 
+/// `asin y`: for |y| ≤ 1/32 (a tilt below 1.8°, where a washout's platform mostly is) from
+/// its series to y⁹, whose first term left out, 63/2816·y¹¹, is below 2.1e-17 of the result;
+/// beyond, the standard library's.
+#[inline]
+fn asin(y: f64) -> f64 {
+    if y.abs() > 1.0 / 32.0 {
+        return y.asin();
+    }
+    let y2 = y * y;
+    y + y * y2 * (1.0 / 6.0 + y2 * (3.0 / 40.0 + y2 * (5.0 / 112.0 + y2 * (35.0 / 1152.0))))
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Washout {
     p: Params,
@@ -110,7 +122,7 @@ impl Washout {
 
     /// The tilt that holds the horizontal cue `lp` with gravity: (roll, pitch).
     fn tilt_target(lp: Vector2<f64>) -> Vector2<f64> {
-        let s = |x: f64| (x / G0).clamp(-1.0, 1.0).asin();
+        let s = |x: f64| asin((x / G0).clamp(-1.0, 1.0));
         Vector2::new(-s(lp.y), s(lp.x))
     }
 
@@ -178,6 +190,20 @@ mod tests {
             hp_rot_wn: 1.0,
             hp_rot_zeta: 1.0,
         }
+    }
+
+    #[test]
+    fn the_tilt_s_arcsine_is_the_standard_library_s_to_one_ulp() {
+        let ulps = |a: f64, b: f64| (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs();
+        let mut worst = 0;
+        for k in -500_000..=500_000 {
+            let y = k as f64 * (1.0 / 32.0 / 500_000.0);
+            worst = worst.max(ulps(asin(y), y.asin()));
+        }
+        assert!(worst <= 1, "{worst} ulp");
+        assert!(asin(-0.0).is_sign_negative());
+        assert_eq!(asin(0.5), 0.5f64.asin());
+        assert!(asin(f64::NAN).is_nan());
     }
 
     #[test]
