@@ -44,8 +44,9 @@ pub const PLATFORM_ANGLES_DEG: [f64; 6] = [-45.0, 45.0, 75.0, 165.0, 195.0, 285.
 /// | 1/8 | x⁹ | x¹⁰ | x¹⁰/11! < 2.4e-17 | x¹²/12! < 3.1e-20 |
 /// | π/4 | x¹⁵ | x¹⁶ | x¹⁶/17! < 7e-17 | x¹⁸/18! < 2e-18 |
 ///
-/// all below half an ulp (1.1e-16), so the rounding of the sums is what is left.
-#[inline]
+/// all below half an ulp (1.1e-16), so the rounding of the sums is what is left. Inlined
+/// always: a call costs more than the short series.
+#[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let a = x.abs();
     if a > std::f64::consts::FRAC_PI_4 {
