@@ -89,10 +89,24 @@ impl<const N: usize, const M: usize> Bank<N, M> {
     /// Advances every axis by `h` to the input `u1`, the input linear from the last one.
     #[inline(always)]
     pub fn step(&mut self, u1: SVector<f64, M>, h: f64) {
+        self.retime(h);
+        self.advance(u1);
+    }
+
+    /// Makes the discrete form for steps of `h` the current one, if it is not. An owner of
+    /// several banks stepped together checks the step once and then [`Bank::advance`]s them.
+    #[inline]
+    pub fn retime(&mut self, h: f64) {
         // `!=` also when none yet (NaN).
         if self.discrete.h != h {
             self.discrete = self.discretize(h);
         }
+    }
+
+    /// [`Bank::step`] by the step of the last [`Bank::retime`].
+    #[inline(always)]
+    pub fn advance(&mut self, u1: SVector<f64, M>) {
+        debug_assert!(!self.discrete.h.is_nan(), "advance before retime");
         let d = &self.discrete;
         let (phi, g0, g1) = (d.phi.data.0, d.g0.data.0[0], d.g1.data.0[0]);
         let (u0, u1a) = (self.u.data.0[0], u1.data.0[0]);

@@ -65,7 +65,7 @@ pub struct Pilots {
     otoliths: Bank<2, 6>,
     /// The perceived down direction per seat (not normalized: only its direction is used).
     down: [Vector3<f64>; 2],
-    /// e^{−h/τ_tilt} and the h it is for.
+    /// e^{−h/τ_tilt} and the h it and the banks are for (NaN: none yet).
     decay: (f64, f64),
     felt_w: Vector6<f64>,
     felt_f: Vector6<f64>,
@@ -96,7 +96,7 @@ impl Pilots {
             canals: Bank::steady(Pilots::canal_den(&p), stack(stimuli, |s| s.1)),
             otoliths: Bank::steady(Pilots::OTOLITH_DEN, stack(stimuli, |s| s.0)),
             down: [Vector3::zeros(); 2],
-            decay: (f64::NAN, 0.0),
+            decay: (f64::NAN, f64::NAN),
             felt_w: Vector6::zeros(),
             felt_f: Vector6::zeros(),
             p,
@@ -121,13 +121,15 @@ impl Pilots {
     /// Advances by `h` to the `stimuli` at its end.
     #[inline]
     pub fn step(&mut self, stimuli: &Stimuli, h: f64) {
-        self.canals.step(stack(stimuli, |s| s.1), h);
-        self.otoliths.step(stack(stimuli, |s| s.0), h);
-        let felt_before = self.felt_w;
-        self.sense();
         if self.decay.1 != h {
+            self.canals.retime(h);
+            self.otoliths.retime(h);
             self.decay = ((-h / self.p.tilt_tau).exp(), h);
         }
+        self.canals.advance(stack(stimuli, |s| s.1));
+        self.otoliths.advance(stack(stimuli, |s| s.0));
+        let felt_before = self.felt_w;
+        self.sense();
         for seat in [Seat::Aircraft, Seat::Platform] {
             let k = 3 * seat as usize;
             // The perceived down turns by the felt rotation (its mean over the step, as a

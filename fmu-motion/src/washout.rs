@@ -107,6 +107,8 @@ pub struct Washout {
     /// The rate-limited tilt (roll, pitch), rad, and its rate over the last step.
     tilt: Vector2<f64>,
     tilt_rate: Vector2<f64>,
+    /// The step the banks are discretized for (NaN: none yet).
+    h: f64,
 }
 
 impl Washout {
@@ -139,6 +141,7 @@ impl Washout {
             rot: Bank::steady(Params::second_order(p.hp_rot_wn, p.hp_rot_zeta), w),
             tilt,
             tilt_rate: Vector2::zeros(),
+            h: f64::NAN,
             p,
         }
     }
@@ -147,9 +150,15 @@ impl Washout {
     #[inline]
     pub fn step(&mut self, f_b: Vector3<f64>, w_b: Vector3<f64>, h: f64) {
         let (u, w) = Washout::cues(&self.p, f_b, w_b);
-        self.trans.step(u, h);
-        self.tilt_lp.step(Vector2::new(u.x, u.y), h);
-        self.rot.step(w, h);
+        if self.h != h {
+            self.trans.retime(h);
+            self.tilt_lp.retime(h);
+            self.rot.retime(h);
+            self.h = h;
+        }
+        self.trans.advance(u);
+        self.tilt_lp.advance(Vector2::new(u.x, u.y));
+        self.rot.advance(w);
         let lp = self.tilt_lp.state(0) * self.p.lp_tilt_wn.powi(2);
         let max = self.p.tilt_rate_limit * h;
         let d = (Washout::tilt_target(lp) - self.tilt).map(|x| x.clamp(-max, max));
