@@ -48,6 +48,12 @@ impl Values {
     pub fn real(&self, vr: u32) -> f64 {
         self.real[vr as usize]
     }
+    /// The `N` reals from `first` on, with one bounds check (a model's inputs read each step).
+    #[inline]
+    pub fn real_run<const N: usize>(&self, first: u32) -> [f64; N] {
+        let run = &self.real[first as usize..first as usize + N];
+        std::array::from_fn(|i| run[i])
+    }
     #[inline]
     pub fn set_real(&mut self, vr: u32, value: f64) {
         self.real[vr as usize] = value;

@@ -166,11 +166,12 @@ impl Model for Motion {
         let Some(h) = self.frames.advance(t, h).map_err(Failure::error)? else {
             return Ok(Done::Ok);
         };
-        let (f, w) = (vec3(values, vr::F_IN), vec3(values, vr::W_IN));
+        let [fx, fy, fz, wx, wy, wz, roll, pitch, yaw] = values.real_run(vr::FIRST_INPUT);
+        let (f, w) = (Vector3::new(fx, fy, fz), Vector3::new(wx, wy, wz));
         self.washout.step(f, w, h);
         let on = on_platform(&self.washout.command());
         self.pilots.step(&[(f, w), on], h);
-        self.aircraft_euler = vec3(values, vr::AIRCRAFT_EULER);
+        self.aircraft_euler = Vector3::new(roll, pitch, yaw);
         self.fresh = false;
         Ok(Done::Ok)
     }

@@ -205,6 +205,17 @@ macro_rules! six {
 pub const F_IN: [u32; 3] = triad("f_x", "f_y", "f_z");
 pub const W_IN: [u32; 3] = triad("w_x", "w_y", "w_z");
 pub const AIRCRAFT_EULER: [u32; 3] = triad("aircraft_roll", "aircraft_pitch", "aircraft_yaw");
+/// The first of the nine inputs, which follow each other in the table in this order (checked
+/// here): `f`, `w`, the aircraft's attitude.
+pub const FIRST_INPUT: u32 = F_IN[0];
+const _: () = {
+    let all = [F_IN, W_IN, AIRCRAFT_EULER];
+    let mut k = 0;
+    while k < 9 {
+        assert!(all[k / 3][k % 3] == FIRST_INPUT + k as u32);
+        k += 1;
+    }
+};
 
 // --- washout
 pub const SCALE_TRANS: u32 = vr("scale_trans");
