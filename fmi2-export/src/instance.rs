@@ -539,11 +539,13 @@ impl<M: Model> Instance<M> {
         // The master's every-step case, checked inline: inputs after a step, finite and in
         // range. Anything else takes the general path, which names what is wrong.
         let ranges = &self.input_ranges;
+        // Every value tested without a branch each (a bad one is rare; the general path says
+        // which it is).
         let plain = self.core.state == State::StepComplete
-            && vrs.iter().zip(values).all(|(&vr, &x)| {
-                ranges
+            && vrs.iter().zip(values).fold(true, |ok, (&vr, &x)| {
+                ok & ranges
                     .get(vr as usize)
-                    .is_some_and(|&[min, max]| x >= min && x <= max)
+                    .is_some_and(|&[min, max]| (x >= min) & (x <= max))
             });
         if plain {
             for (&vr, &x) in vrs.iter().zip(values) {
