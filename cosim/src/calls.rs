@@ -257,6 +257,11 @@ impl<A: Access> Port<A> {
         g.run_start = contiguous.then_some(first);
     }
 
+    /// Whether it reads outputs or sets inputs at all.
+    pub(crate) fn is_used(&self) -> bool {
+        !(self.always.vrs.is_empty() && self.sampled.vrs.is_empty() && self.sets.is_empty())
+    }
+
     /// Forgets the values set: the next [`Port::push`] sets every input (a new run's
     /// instances have only their initialization values).
     pub(crate) fn forget(&mut self) {
@@ -414,6 +419,9 @@ pub(crate) struct Unit {
     pub(crate) at: usize,
     /// Whether any input reads an output of it.
     pub(crate) pulls: bool,
+    /// Whether its Integer or Boolean port reads or sets anything: most FMUs exchange Reals
+    /// only, and the step loop then looks at those two ports not at all.
+    pub(crate) others: bool,
     pub(crate) real: Port<Reals>,
     pub(crate) integer: Port<Integers>,
     pub(crate) boolean: Port<Booleans>,
@@ -433,6 +441,7 @@ impl Unit {
             sampled_next: Vec::new(),
             at: 0,
             pulls: false,
+            others: true,
             real: Port::default(),
             integer: Port::default(),
             boolean: Port::default(),
@@ -465,8 +474,11 @@ impl Unit {
     #[inline]
     pub(crate) fn push(&mut self, inst: &mut Slave, b: &Buffers, t: f64) -> Result<()> {
         self.real.push(inst, b, &self.name, t)?;
-        self.integer.push(inst, b, &self.name, t)?;
-        self.boolean.push(inst, b, &self.name, t)
+        if self.others {
+            self.integer.push(inst, b, &self.name, t)?;
+            self.boolean.push(inst, b, &self.name, t)?;
+        }
+        Ok(())
     }
 
     /// Reads the outputs that inputs read, if the FMU stepped since they were read last: the
@@ -484,8 +496,10 @@ impl Unit {
         }
         let (at, name) = (self.at, self.name.as_str());
         let mut read = self.real.pull(inst, b, (name, t), at, sampled)?;
-        read |= self.integer.pull(inst, b, (name, t), at, sampled)?;
-        read |= self.boolean.pull(inst, b, (name, t), at, sampled)?;
+        if self.others {
+            read |= self.integer.pull(inst, b, (name, t), at, sampled)?;
+            read |= self.boolean.pull(inst, b, (name, t), at, sampled)?;
+        }
         if read && self.every > 1 {
             b.reads[self.index] += 1;
         }

@@ -432,6 +432,9 @@ impl<'a> Master<'a> {
                 VarType::String => unreachable!("refused above"),
             }
         }
+        for u in &mut units {
+            u.others = [u.integer.is_used(), u.boolean.is_used()].contains(&true);
+        }
 
         let recorded: Vec<VarRef> = match &system.record {
             Some(r) => r.clone(),
