@@ -415,6 +415,9 @@ pub(crate) struct Unit {
     /// Per entry of `sampled_by`, the next point at which such a reader steps: counted
     /// rather than found by division on every step.
     pub(crate) sampled_next: Vec<usize>,
+    /// The smallest of `sampled_next` (`usize::MAX`: none): at any other point no reader is
+    /// due, which one comparison tells.
+    pub(crate) sampled_first: usize,
     /// The communication point the instance is at, in a run.
     pub(crate) at: usize,
     /// Whether any input reads an output of it.
@@ -439,6 +442,7 @@ impl Unit {
             every: 1,
             sampled_by: Vec::new(),
             sampled_next: Vec::new(),
+            sampled_first: usize::MAX,
             at: 0,
             pulls: false,
             others: true,
@@ -462,6 +466,12 @@ impl Unit {
         self.boolean.unread();
         self.at = 0;
         self.sampled_next.clone_from(&self.sampled_by);
+        self.sampled_first = self
+            .sampled_next
+            .iter()
+            .copied()
+            .min()
+            .unwrap_or(usize::MAX);
     }
 
     /// Whether it steps at point `i` of `steps`: every point, or `every` points after the one
@@ -512,14 +522,19 @@ impl Unit {
     /// each reader's next point is met, never passed.
     #[inline]
     pub(crate) fn sampled_due(&mut self, i: usize, steps: usize) -> bool {
-        let mut due = false;
+        let stop = i == steps && !self.sampled_by.is_empty();
+        if i != self.sampled_first {
+            return stop;
+        }
+        let mut first = usize::MAX;
         for (next, &every) in self.sampled_next.iter_mut().zip(&self.sampled_by) {
             if *next == i {
                 *next += every;
-                due = true;
             }
+            first = first.min(*next);
         }
-        due || (i == steps && !self.sampled_by.is_empty())
+        self.sampled_first = first;
+        true
     }
 
     /// Steps from the point it is at to point `i`, at time `t1`.
