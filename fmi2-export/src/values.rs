@@ -58,6 +58,12 @@ impl Values {
     pub fn set_real(&mut self, vr: u32, value: f64) {
         self.real[vr as usize] = value;
     }
+    /// Sets the reals from `first` on to `xs`, with one bounds check (a model's outputs
+    /// written in groups).
+    #[inline]
+    pub fn set_real_run(&mut self, first: u32, xs: &[f64]) {
+        self.real[first as usize..first as usize + xs.len()].copy_from_slice(xs);
+    }
     #[inline]
     pub fn integer(&self, vr: u32) -> i32 {
         self.integer[vr as usize]

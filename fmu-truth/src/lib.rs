@@ -286,9 +286,7 @@ fn write(values: &mut Values, s: &Sample, groups: u8) {
         if groups & group != 0 {
             let g = group.trailing_zeros() as usize;
             debug_assert_eq!(xs.len() as u32, GROUPS[g].1 - GROUPS[g].0);
-            for (k, &x) in xs.iter().enumerate() {
-                values.set_real(GROUPS[g].0 + k as u32, x);
-            }
+            values.set_real_run(GROUPS[g].0, xs);
         }
     };
     let ([f1, f2, f3], [w1, w2, w3]) = (s.f_b, s.w_b);
