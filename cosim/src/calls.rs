@@ -522,6 +522,10 @@ impl Unit {
     /// each reader's next point is met, never passed.
     #[inline]
     pub(crate) fn sampled_due(&mut self, i: usize, steps: usize) -> bool {
+        debug_assert!(
+            i <= self.sampled_first,
+            "point {i} passed a reader's next point"
+        );
         let stop = i == steps && !self.sampled_by.is_empty();
         if i != self.sampled_first {
             return stop;
@@ -637,13 +641,16 @@ mod tests {
         stepped.every = 3;
         let mut source = Unit::new("source", 1);
         source.sampled_by = vec![2, 5];
-        for first in [1, 2] {
+        // Gauss–Seidel asks from point 1 to the stop; Jacobi from 2 to one past it.
+        for (first, last) in [(1, steps), (2, steps + 1)] {
             stepped.forget();
             source.forget();
-            for i in first..=steps {
-                assert_eq!(stepped.due(i, steps), defined(3, i), "every 3rd at {i}");
-                if stepped.due(i, steps) {
-                    stepped.at = i;
+            for i in first..=last {
+                if i <= steps {
+                    assert_eq!(stepped.due(i, steps), defined(3, i), "every 3rd at {i}");
+                    if stepped.due(i, steps) {
+                        stepped.at = i;
+                    }
                 }
                 let want = defined(2, i) || defined(5, i);
                 assert_eq!(source.sampled_due(i, steps), want, "read by 2, 5 at {i}");

@@ -433,7 +433,7 @@ impl<'a> Master<'a> {
             }
         }
         for u in &mut units {
-            u.others = [u.integer.is_used(), u.boolean.is_used()].contains(&true);
+            u.others = u.integer.is_used() || u.boolean.is_used();
         }
 
         let recorded: Vec<VarRef> = match &system.record {

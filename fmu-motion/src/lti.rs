@@ -90,7 +90,7 @@ impl<const N: usize, const M: usize> Bank<N, M> {
     #[inline(always)]
     pub fn step(&mut self, u1: SVector<f64, M>, h: f64) {
         self.retime(h);
-        self.advance(u1);
+        self.advance(u1, h);
     }
 
     /// Makes the discrete form for steps of `h` the current one, if it is not. An owner of
@@ -103,10 +103,15 @@ impl<const N: usize, const M: usize> Bank<N, M> {
         }
     }
 
-    /// [`Bank::step`] by the step of the last [`Bank::retime`].
+    /// [`Bank::step`] by `h`, the step of the last [`Bank::retime`] (checked in debug builds
+    /// only: a bank its owner forgot to retime).
     #[inline(always)]
-    pub fn advance(&mut self, u1: SVector<f64, M>) {
-        debug_assert!(!self.discrete.h.is_nan(), "advance before retime");
+    pub fn advance(&mut self, u1: SVector<f64, M>, h: f64) {
+        debug_assert!(
+            self.discrete.h == h,
+            "advance by {h} s, retimed for {} s",
+            self.discrete.h
+        );
         let d = &self.discrete;
         let (phi, g0, g1) = (d.phi.data.0, d.g0.data.0[0], d.g1.data.0[0]);
         let (u0, u1a) = (self.u.data.0[0], u1.data.0[0]);

@@ -42,7 +42,7 @@ pub const PLATFORM_ANGLES_DEG: [f64; 6] = [-45.0, 45.0, 75.0, 165.0, 195.0, 285.
 /// | --- | --- | --- | --- | --- |
 /// | 1/32 | x⁷ | x⁶ | x⁸/9! < 2.6e-18 | x⁸/8! < 2.3e-17 |
 /// | 1/8 | x⁹ | x¹⁰ | x¹⁰/11! < 2.4e-17 | x¹²/12! < 3.1e-20 |
-/// | π/4 | x¹⁵ | x¹⁶ | x¹⁶/17! < 7e-17 | x¹⁸/18! < 2e-18 |
+/// | π/4 | x¹⁵ | x¹⁶ | x¹⁶/17! < 7e-17 | x¹⁸/18! < 3e-18 |
 ///
 /// all below half an ulp (1.1e-16), so the rounding of the sums is what is left. Inlined
 /// always: a call costs more than the short series.

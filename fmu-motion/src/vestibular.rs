@@ -126,8 +126,8 @@ impl Pilots {
             self.otoliths.retime(h);
             self.decay = ((-h / self.p.tilt_tau).exp(), h);
         }
-        self.canals.advance(stack(stimuli, |s| s.1));
-        self.otoliths.advance(stack(stimuli, |s| s.0));
+        self.canals.advance(stack(stimuli, |s| s.1), h);
+        self.otoliths.advance(stack(stimuli, |s| s.0), h);
         let felt_before = self.felt_w;
         self.sense();
         for seat in [Seat::Aircraft, Seat::Platform] {

@@ -156,9 +156,9 @@ impl Washout {
             self.rot.retime(h);
             self.h = h;
         }
-        self.trans.advance(u);
-        self.tilt_lp.advance(Vector2::new(u.x, u.y));
-        self.rot.advance(w);
+        self.trans.advance(u, h);
+        self.tilt_lp.advance(Vector2::new(u.x, u.y), h);
+        self.rot.advance(w, h);
         let lp = self.tilt_lp.state(0) * self.p.lp_tilt_wn.powi(2);
         let max = self.p.tilt_rate_limit * h;
         let d = (Washout::tilt_target(lp) - self.tilt).map(|x| x.clamp(-max, max));
