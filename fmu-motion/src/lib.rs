@@ -40,11 +40,15 @@ use variables as vr;
 use vestibular::{Pilots, Seat};
 use washout::{Command, G0, Washout};
 
-fn vec3(values: &Values, vrs: [u32; 3]) -> Vector3<f64> {
-    Vector3::new(
-        values.real(vrs[0]),
-        values.real(vrs[1]),
-        values.real(vrs[2]),
+/// The inputs: the aircraft's specific force, its rate and its attitude (one run of the
+/// table, [`vr::FIRST_INPUT`]).
+#[inline]
+fn inputs(values: &Values) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let [fx, fy, fz, wx, wy, wz, roll, pitch, yaw] = values.real_run(vr::FIRST_INPUT);
+    (
+        Vector3::new(fx, fy, fz),
+        Vector3::new(wx, wy, wz),
+        Vector3::new(roll, pitch, yaw),
     )
 }
 
@@ -146,14 +150,14 @@ impl Model for Motion {
 
     fn initialize(ctx: &Context, values: &mut Values) -> Result<Self, Failure> {
         let cfg = Config::from_values(values)?;
-        let (f, w) = (vec3(values, vr::F_IN), vec3(values, vr::W_IN));
+        let (f, w, aircraft_euler) = inputs(values);
         let washout = Washout::new(cfg.washout, f, w);
         let (fp, wp) = on_platform(&washout.command());
         let motion = Motion {
             geometry: cfg.geometry,
             pilots: Pilots::new(cfg.vestibular, &[(f, w), (fp, wp)]),
             washout,
-            aircraft_euler: vec3(values, vr::AIRCRAFT_EULER),
+            aircraft_euler,
             leans_threshold: cfg.leans_threshold,
             fresh: true,
             frames: Frames::new(cfg.frame_rate, ctx.start_time),
@@ -166,12 +170,11 @@ impl Model for Motion {
         let Some(h) = self.frames.advance(t, h).map_err(Failure::error)? else {
             return Ok(Done::Ok);
         };
-        let [fx, fy, fz, wx, wy, wz, roll, pitch, yaw] = values.real_run(vr::FIRST_INPUT);
-        let (f, w) = (Vector3::new(fx, fy, fz), Vector3::new(wx, wy, wz));
+        let (f, w, aircraft_euler) = inputs(values);
         self.washout.step(f, w, h);
         let on = on_platform(&self.washout.command());
         self.pilots.step(&[(f, w), on], h);
-        self.aircraft_euler = Vector3::new(roll, pitch, yaw);
+        self.aircraft_euler = aircraft_euler;
         self.fresh = false;
         Ok(Done::Ok)
     }

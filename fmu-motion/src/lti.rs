@@ -93,6 +93,12 @@ impl<const N: usize, const M: usize> Bank<N, M> {
         self.advance(u1, h);
     }
 
+    /// The step the bank is discretized for (NaN: none yet).
+    #[inline]
+    pub fn step_size(&self) -> f64 {
+        self.discrete.h
+    }
+
     /// Makes the discrete form for steps of `h` the current one, if it is not. An owner of
     /// several banks stepped together checks the step once and then [`Bank::advance`]s them.
     #[inline]

@@ -66,28 +66,26 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         }
         f
     };
+    // The coefficients of x², x⁴, … after the first term: −1/3!, 1/5!, … and −1/2!, 1/4!, ….
+    const SIN: [f64; 7] = [-F[3], F[5], -F[7], F[9], -F[11], F[13], -F[15]];
+    const COS: [f64; 8] = [-F[2], F[4], -F[6], F[8], -F[10], F[12], -F[14], F[16]];
     let x2 = x * x;
-    if a <= 1.0 / 32.0 {
-        let sin = x + x * x2 * (-F[3] + x2 * (F[5] + x2 * (-F[7])));
-        let cos = 1.0 + x2 * (-F[2] + x2 * (F[4] + x2 * (-F[6])));
-        return (sin, cos);
-    }
-    if a <= 0.125 {
-        let sin = x + x * x2 * (-F[3] + x2 * (F[5] + x2 * (-F[7] + x2 * F[9])));
-        let cos = 1.0 + x2 * (-F[2] + x2 * (F[4] + x2 * (-F[6] + x2 * (F[8] + x2 * (-F[10])))));
-        return (sin, cos);
-    }
-    let sin = x + x
-        * x2
-        * (-F[3]
-            + x2 * (F[5]
-                + x2 * (-F[7] + x2 * (F[9] + x2 * (-F[11] + x2 * (F[13] + x2 * (-F[15])))))));
-    let cos = 1.0
-        + x2 * (-F[2]
-            + x2 * (F[4]
-                + x2 * (-F[6]
-                    + x2 * (F[8] + x2 * (-F[10] + x2 * (F[12] + x2 * (-F[14] + x2 * F[16])))))));
-    (sin, cos)
+    // c[0] + x2·(c[1] + x2·(… + x2·c[n−1])), innermost first.
+    let horner = |c: &[f64]| {
+        c.iter()
+            .rev()
+            .copied()
+            .reduce(|acc, k| k + x2 * acc)
+            .unwrap_or(0.0)
+    };
+    let (s, c) = if a <= 1.0 / 32.0 {
+        (horner(&SIN[..3]), horner(&COS[..3]))
+    } else if a <= 0.125 {
+        (horner(&SIN[..4]), horner(&COS[..5]))
+    } else {
+        (horner(&SIN), horner(&COS))
+    };
+    (x + x * x2 * s, 1.0 + x2 * c)
 }
 
 /// A 3-2-1 attitude by the sines and cosines of its angles: its rotation, the rotation of one

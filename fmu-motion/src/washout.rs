@@ -107,8 +107,6 @@ pub struct Washout {
     /// The rate-limited tilt (roll, pitch), rad, and its rate over the last step.
     tilt: Vector2<f64>,
     tilt_rate: Vector2<f64>,
-    /// The step the banks are discretized for (NaN: none yet).
-    h: f64,
 }
 
 impl Washout {
@@ -141,7 +139,6 @@ impl Washout {
             rot: Bank::steady(Params::second_order(p.hp_rot_wn, p.hp_rot_zeta), w),
             tilt,
             tilt_rate: Vector2::zeros(),
-            h: f64::NAN,
             p,
         }
     }
@@ -150,11 +147,11 @@ impl Washout {
     #[inline]
     pub fn step(&mut self, f_b: Vector3<f64>, w_b: Vector3<f64>, h: f64) {
         let (u, w) = Washout::cues(&self.p, f_b, w_b);
-        if self.h != h {
+        // The three banks are always retimed together: the first one's step is theirs.
+        if self.trans.step_size() != h {
             self.trans.retime(h);
             self.tilt_lp.retime(h);
             self.rot.retime(h);
-            self.h = h;
         }
         self.trans.advance(u, h);
         self.tilt_lp.advance(Vector2::new(u.x, u.y), h);
