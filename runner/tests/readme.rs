@@ -1,4 +1,4 @@
-//! The README's examples run as written: the `schuler run` command of "The FMUs", through a
+//! The documentation's examples run as written: the `schuler run` command of docs/fmus.md, through a
 //! shell, with `cargo run --release -p runner --` standing for the binary under test and
 //! `target/fmu/` for the test's FMUs.
 
@@ -7,14 +7,14 @@ use common::{fmu_dir, stderr};
 
 use std::process::Command;
 
-/// The shell command of the README's code block that starts with `start`, its continuation
+/// The shell command of docs/fmus.md's code block that starts with `start`, its continuation
 /// lines joined.
 fn readme_command(start: &str) -> String {
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/fmus.md")).unwrap();
     let from = readme
         .find(start)
-        .unwrap_or_else(|| panic!("the README has no `{start}`"));
+        .unwrap_or_else(|| panic!("docs/fmus.md has no `{start}`"));
     let block = &readme[from..from + readme[from..].find("\n```").unwrap()];
     block.replace("\\\n", " ")
 }
@@ -37,7 +37,7 @@ fn the_readme_run_example_runs_as_written_and_starts_the_ins_from_the_truth() {
     let e = stderr(&p);
     assert!(p.status.success(), "{command}\n{e}");
     // The initial state is connected: no warning of it (that of the GNSS and NEES inputs
-    // stays, as the README says).
+    // stays, as docs/fmus.md says).
     assert!(!e.contains("starts from its defaults"), "{e}");
     assert!(e.contains("gnss_lat"), "{e}");
 

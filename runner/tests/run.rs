@@ -153,7 +153,7 @@ fn run_warns_of_inputs_and_initial_states_left_at_their_defaults() {
          pitch0 = 0.0, not from truth's initial lat, lon, alt, v_north, v_east, v_down, roll, \
          pitch: --param-connect 'truth.*=ins.*0' connects them"
     );
-    // Wired as the README wires it: the GNSS and NEES inputs alone, and the truth's own
+    // Wired as docs/fmus.md wires it: the GNSS and NEES inputs alone, and the truth's own
     // lat0 ... (the INS feeds it nothing) never.
     let w = s(
         &["truth.alt=ins.alt_ref", "truth=ins"],

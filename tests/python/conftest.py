@@ -62,7 +62,7 @@ def fmpy_validates():
     return check
 
 
-# What may differ between two folders of the same batch (README, Determinism): the wall time and
+# What may differ between two folders of the same batch (docs/batches.md, Determinism): the wall time and
 # the rate, in summary.json and in the report's table; and the files that are not results.
 _TIMING_KEYS = ('"wall_time_s":', '"runs_per_second":')
 _TIMING_ROWS = ("<tr><th>wall time</th>", "<tr><th>runs per second</th>")

@@ -1,4 +1,4 @@
-"""examples/slurm_batch.sh, the README's Slurm job array, run for real on a one-node Slurm
+"""examples/slurm_batch.sh, the Slurm job array of docs/batches.md, run for real on a one-node Slurm
 cluster that this test starts itself: Debian's munge and slurm-wlm (munged, then slurmctld and
 slurmd, as root), with their key, slurm.conf, state, spool and logs in a temporary folder and
 ports of their own, stopped at the end (so the test runs again and again, and beside any other
@@ -209,8 +209,8 @@ def cluster():
         shutil.rmtree(root, ignore_errors=True)
 
 
-def test_the_readme_shows_this_script():
-    readme = (ROOT / "README.md").read_text()
+def test_the_batch_page_shows_this_script():
+    readme = (ROOT / "docs" / "batches.md").read_text()
     assert "examples/slurm_batch.sh" in readme
     assert os.access(SCRIPT, os.X_OK)
 
