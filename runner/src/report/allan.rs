@@ -6,9 +6,8 @@
 use schuler_nav::allan::Reading;
 use schuler_nav::allan::theory::FLICKER_FLOOR;
 
-use crate::report::loglog::{LogFigure, LogLine, LogPanel, Mark};
 use crate::report::page::human;
-use crate::report::plot::PALETTE;
+use crate::report::plot::{Figure, Line, Mark, PALETTE, Panel};
 use crate::results::allan::{Analysis, Sensor};
 
 /// The figure's file under `plots/`.
@@ -53,18 +52,23 @@ fn fitted_line(which: usize, value: f64, tau: &[f64], scale: f64) -> Vec<f64> {
         .collect()
 }
 
-fn panel(a: &Analysis, sensor: Sensor) -> LogPanel {
+/// A fitted line's look: dashed, thinner than the curves, and inside the range they set.
+fn fitted(line: Line) -> Line {
+    line.dashed().width(1.2).guide()
+}
+
+fn panel(a: &Analysis, sensor: Sensor) -> Panel {
     let unit = sensor.rate_unit();
     let what = match sensor {
         Sensor::Gyro => "gyro",
         Sensor::Accel => "accelerometer",
     };
-    let mut p = LogPanel::new(format!("{what} σ ({})", unit.name));
+    let mut p = Panel::new(format!("{what} σ ({})", unit.name));
     let axes = a.sensor(sensor);
     for (i, (name, axis)) in ["x", "y", "z"].iter().zip(axes).enumerate() {
         let tau: Vec<f64> = axis.points.iter().map(|q| q.tau).collect();
         let adev: Vec<f64> = axis.points.iter().map(|q| q.adev() * unit.per_si).collect();
-        p = p.line(LogLine::new(*name, tau, adev).color(PALETTE[i]));
+        p = p.line(Line::new(*name, tau, adev).color(PALETTE[i]));
     }
     // The fitted lines across the whole curve, and where each is read (labelled once).
     for (i, axis) in axes.iter().enumerate() {
@@ -81,12 +85,7 @@ fn panel(a: &Analysis, sensor: Sensor) -> LogPanel {
                 continue;
             };
             let y = fitted_line(which, value, &span, unit.per_si);
-            p = p.line(
-                LogLine::new("", span.clone(), y)
-                    .color(PALETTE[i])
-                    .dashed()
-                    .guide(),
-            );
+            p = p.line(fitted(Line::new("", span.clone(), y).color(PALETTE[i])));
             let at = match which {
                 0 => 1.0,
                 1 => from,
@@ -104,17 +103,14 @@ fn panel(a: &Analysis, sensor: Sensor) -> LogPanel {
             });
         }
     }
-    p.line(
-        LogLine::new("fitted N, B, K", Vec::new(), Vec::new())
-            .color("#666")
-            .dashed()
-            .guide(),
-    )
+    p.line(fitted(
+        Line::new("fitted N, B, K", Vec::new(), Vec::new()).color("#666"),
+    ))
 }
 
 /// The figure of an analysis.
-pub fn figure(a: &Analysis) -> LogFigure {
-    LogFigure::new(
+pub fn figure(a: &Analysis) -> Figure {
+    let mut f = Figure::new(
         format!(
             "Allan deviation: {} IMU, seed {}, {} standing still at {}",
             a.grade,
@@ -124,8 +120,10 @@ pub fn figure(a: &Analysis) -> LogFigure {
         ),
         "cluster time τ (s)",
     )
-    .panel(panel(a, Sensor::Gyro))
-    .panel(panel(a, Sensor::Accel))
+    .log_log();
+    f.panel_height = 300.0;
+    f.panel(panel(a, Sensor::Gyro))
+        .panel(panel(a, Sensor::Accel))
 }
 
 #[cfg(test)]
