@@ -1,7 +1,7 @@
 //! A figure: one or more [`Panel`]s stacked over a shared x axis, each with its axes (linear
 //! or log10, the figure's [`Scale`]), grid and labels, bands, lines and marks clipped to it, and
 //! a legend beside it. Owns the layout (ranges from the data, the axes' pixels, the order
-//! things are drawn in, the colours lines take in turn); the markup is [`super::svg`]'s, the
+//! things are drawn in, the colours lines take in turn); the markup is `svg`'s, the
 //! ticks [`super::axis`]'s. Knows nothing of flights or IMUs.
 
 use std::fmt::Write;
