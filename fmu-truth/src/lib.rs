@@ -2,14 +2,16 @@
 //! earth — position, NED velocity, attitude — and the signals a perfect strapdown IMU on it
 //! would measure: specific force and angular rate in the body frame, and their increments.
 //!
-//! The mission is flown once at initialization ([`trajectory::build`]); each step then only
+//! The mission is flown once at initialization ([`build::build`]); each step then only
 //! evaluates the flight at the new time.
 //!
 //! It must not know the INS, the master or any file format but its own mission files; FMI is
 //! `fmi2-export`'s.
 
+pub mod build;
 pub mod cheb;
 pub mod mission;
+pub mod ranges;
 pub mod track;
 pub mod trajectory;
 
@@ -333,7 +335,7 @@ impl Model for Truth {
             .parse()
             .map_err(|e| format!("parameter \"gravity_model\": {e}"))?;
         let mission = mission_from(values, ctx)?;
-        let mut trajectory = trajectory::build(&mission, gravity)
+        let mut trajectory = build::build(&mission, gravity)
             .map_err(|e| format!("mission \"{}\": {e}", values.string(MISSION)))?;
         if ctx.start_time != 0.0 {
             return Err(format!(

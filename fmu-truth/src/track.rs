@@ -391,7 +391,7 @@ pub fn parse_csv(text: &str) -> Result<Vec<TrackSample>, String> {
                  [-180°, 180°]"
             ));
         }
-        crate::mission::check_alt(&format!("line {line_no}: alt"), alt)?;
+        crate::ranges::check_alt(&format!("line {line_no}: alt"), alt)?;
         if let Some(prev) = out.last()
             && t <= prev.t
         {

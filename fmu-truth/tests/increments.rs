@@ -7,8 +7,8 @@ mod common;
 use common::*;
 use nalgebra::Vector3;
 use schuler_nav::gravity::GravityModel;
+use truth::build;
 use truth::mission::Mission;
-use truth::trajectory;
 
 /// A manoeuvring flight whose phase boundaries all fall on whole seconds: cruise 0–30 s, a
 /// 25° banked turn 30–70 s (roll in/out 30–35, 65–70), a climb 70–100 s (transitions 70–75,
@@ -53,7 +53,7 @@ duration = 20
 /// would see such a jump as an O(jump × panel) error, so the panels are cut at the boundaries.
 /// They come from the public trajectory of the same mission (built as the FMU builds it).
 fn boundaries(mission: &Mission) -> Vec<f64> {
-    let trajectory = trajectory::build(mission, GravityModel::Wgs84).unwrap();
+    let trajectory = build::build(mission, GravityModel::Wgs84).unwrap();
     let json = serde_json::to_value(&trajectory).unwrap();
     let segments = json["segments"].as_array().expect("segments");
     assert_eq!(segments.len(), trajectory.segment_count());

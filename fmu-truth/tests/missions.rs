@@ -1,4 +1,4 @@
-//! The new mission kinds flown into series (`trajectory::build`): turn_to, the aerobatic legs
+//! The new mission kinds flown into series (`build::build`): turn_to, the aerobatic legs
 //! through the vertical, waypoint missions; their paths, attitude and IMU signals against the
 //! kinematics they ask for.
 
@@ -8,8 +8,9 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use schuler_nav::attitude::c_nb_from_euler;
 use schuler_nav::attitude::{Euler, dcm_from_q};
 use schuler_nav::gravity::{GravityModel, gravity_n};
+use truth::build::build;
 use truth::mission::Mission;
-use truth::trajectory::{Sample, Trajectory, build};
+use truth::trajectory::{Sample, Trajectory};
 
 // WGS-84, typed here so the expected values do not share the crate's constants.
 const A: f64 = 6_378_137.0;

@@ -185,7 +185,7 @@ fn a_great_circle_passing_a_tenth_of_a_degree_from_the_pole() {
 fn a_great_circle_near_the_pole_needs_few_segments() {
     use schuler_nav::gravity::GravityModel;
     let m = truth::mission::Mission::from_toml(&polar_mission(NEAR_POLE_LON)).unwrap();
-    let t = truth::trajectory::build(&m, GravityModel::Wgs84).unwrap();
+    let t = truth::build::build(&m, GravityModel::Wgs84).unwrap();
     assert!(t.segment_count() < 5000, "{} segments", t.segment_count());
 }
 
@@ -208,7 +208,7 @@ fn a_cruise_leg_into_the_pole_is_refused_naming_the_pole_and_great_circle() {
         "#,
     )
     .unwrap();
-    let e = truth::trajectory::build(&m, GravityModel::Wgs84).unwrap_err();
+    let e = truth::build::build(&m, GravityModel::Wgs84).unwrap_err();
     assert!(
         e.starts_with("leg 1: reaches the north pole near t = "),
         "{e}"
