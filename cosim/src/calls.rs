@@ -5,10 +5,9 @@
 
 use std::ffi::CString;
 
-use crate::error::{CallStatus, Error, ErrorKind, Result};
-use crate::master::Outputs;
-use crate::slave::{Call, FmiVersion, Slave, Status};
-use crate::value::{Value, VarType};
+use crate::error::{CallStatus, Error, ErrorKind, Result, Status};
+use crate::slave::{Call, FmiVersion, Slave};
+use crate::value::{Outputs, Value, VarType};
 
 /// The latest values of every output some input reads, one slice per FMU and type.
 #[derive(Default)]

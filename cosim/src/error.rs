@@ -5,8 +5,9 @@
 
 use std::path::PathBuf;
 
-use crate::system::VarRef;
-use crate::value::VarType;
+use model_description::VarType;
+
+use crate::names::VarRef;
 
 /// The engine's result.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -83,6 +84,9 @@ impl std::fmt::Display for CallStatus {
         })
     }
 }
+
+/// What a call returns: `Ok` for OK and Warning.
+pub(crate) type Status = std::result::Result<(), CallStatus>;
 
 /// A problem of the time grid, found before anything runs.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -12,6 +12,10 @@ use crate::error::{ArchiveError, Error, ErrorKind, Result};
 use crate::slave::{FmiVersion, Import};
 use crate::value::Value;
 
+// The spelling help lives in `crate::names`; this path stays for the runner's
+// `cosim::fmu::did_you_mean`.
+pub use crate::names::{closest_names, did_you_mean};
+
 /// An unpacked FMU; the temporary folder lives as long as this does.
 pub struct Fmu {
     pub(crate) import: Import,
@@ -120,56 +124,5 @@ pub fn start_of(v: &ScalarVariable) -> Option<Value> {
         }
         VariableKind::Boolean { start, .. } => start.map(Value::Boolean),
         VariableKind::String { start, .. } => start.clone().map(Value::String),
-    }
-}
-
-/// Names within a small edit distance of `name`, best first, for "did you mean".
-pub fn closest_names<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Vec<String> {
-    let mut scored: Vec<(usize, &str)> = candidates
-        .map(|c| (edit_distance(name, c), c))
-        .filter(|(d, c)| *d <= (name.len().max(c.len()) / 3).max(2))
-        .collect();
-    scored.sort();
-    scored
-        .into_iter()
-        .take(3)
-        .map(|(_, c)| c.to_owned())
-        .collect()
-}
-
-/// `did you mean A, B? ` for a message's parenthesis, or nothing when no name is close.
-pub fn did_you_mean<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> String {
-    let close = closest_names(name, candidates);
-    if close.is_empty() {
-        String::new()
-    } else {
-        format!("did you mean {}? ", close.join(", "))
-    }
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1; b.len() + 1];
-        for (j, &cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != cb))
-                .min(prev[j + 1] + 1)
-                .min(cur[j] + 1);
-        }
-        prev = cur;
-    }
-    prev[b.len()]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn close_names_are_suggested() {
-        let names = ["v_north", "v_east", "lat", "lon"];
-        assert_eq!(closest_names("v_nort", names.into_iter()), ["v_north"]);
-        assert!(closest_names("zzzzzzzz", names.into_iter()).is_empty());
     }
 }

@@ -4,10 +4,12 @@
 //! the archive checked before anything is unpacked), its model description read with the one
 //! schema of the workspace (`model_description`), the FMI calls of either version (one
 //! private module, `slave`), typed [`Value`]s carried unchanged from whoever wrote them to
-//! `fmi2SetXXX`/`fmi3SetXXX`, the [`System`] (FMUs, connections, parameter
-//! connections, start values), the time [`Grid`] computed once, the step order, and the
-//! [`Master`] that steps a system by Gauss–Seidel or Jacobi. Every failure is a variant of
-//! [`Error`].
+//! `fmi2SetXXX`/`fmi3SetXXX` and read back as [`Outputs`], the [`System`] (FMUs, connections,
+//! parameter connections, start values), the run's [`Options`] (`options`), the time [`Grid`]
+//! computed once, the step order, and the [`Master`] that steps a system by Gauss–Seidel or
+//! Jacobi. Names are the `names` module's: a variable of an instance ([`VarRef`]) and the
+//! "did you mean" of a misspelt one. Every failure is a variant of [`Error`] (`error`, below
+//! every other module).
 //!
 //! It must not know about flights, scenarios, plots, files of results or a command line: those
 //! belong to the `schuler` app (`runner/`).
@@ -35,6 +37,8 @@ pub mod error;
 pub mod fmu;
 pub mod grid;
 pub mod master;
+pub mod names;
+pub mod options;
 mod order;
 mod slave;
 pub mod system;
@@ -42,9 +46,11 @@ pub mod value;
 
 pub use error::{ArchiveError, CallStatus, Error, ErrorKind, GridError, Result};
 pub use fmu::Fmu;
-pub use grid::{Algorithm, Grid, Options};
-pub use master::{Master, Outputs, RunSummary, Stop, probe};
+pub use grid::Grid;
+pub use master::{Master, RunSummary, Stop, probe};
 pub use model_description;
+pub use names::VarRef;
+pub use options::{Algorithm, Options};
 pub use slave::FmiVersion;
-pub use system::{Connection, Kind, System, VarRef};
-pub use value::{Value, VarType};
+pub use system::{Connection, Kind, System};
+pub use value::{Outputs, Value, VarType};

@@ -19,41 +19,13 @@ use model_description::{Causality, Variability};
 
 use crate::calls::{Buffers, Unit, check, get_one, set_one};
 use crate::error::{Error, ErrorKind, Result};
-use crate::grid::{Algorithm, Grid, Options};
+use crate::grid::Grid;
+use crate::names::VarRef;
+use crate::options::{Algorithm, Options};
 use crate::order::{Edge, topological};
 use crate::slave::{Call, Slave};
-use crate::system::{Kind, System, VarRef};
-use crate::value::{Value, VarType};
-
-/// The recorded variables at one communication point; the names are `instance.variable`.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Outputs {
-    pub(crate) names: Vec<String>,
-    pub(crate) values: Vec<Value>,
-}
-
-impl Outputs {
-    /// `instance.variable` of each column.
-    pub fn names(&self) -> &[String] {
-        &self.names
-    }
-    /// The values, in the order of [`Outputs::names`].
-    pub fn values(&self) -> &[Value] {
-        &self.values
-    }
-    /// A value by name.
-    pub fn get(&self, name: &str) -> Option<&Value> {
-        let i = self.names.iter().position(|n| n == name)?;
-        Some(&self.values[i])
-    }
-    /// A Real by name; `None` for an unknown name or another type.
-    pub fn real(&self, name: &str) -> Option<f64> {
-        match self.get(name)? {
-            Value::Real(x) => Some(*x),
-            _ => None,
-        }
-    }
-}
+use crate::system::{Kind, System};
+use crate::value::{Outputs, Value, VarType};
 
 /// Why a run's output callback stopped it: any error (`?` converts `anyhow`, `io` and the
 /// engine's own).

@@ -2,32 +2,16 @@
 //! Nothing here talks to an FMU; [`crate::Master::new`] checks the whole system.
 
 use std::collections::HashSet;
-use std::fmt;
 
 use model_description::{Causality, ScalarVariable};
 
 use crate::error::{Error, ErrorKind, Result};
-use crate::fmu::{Fmu, closest_names};
+use crate::fmu::Fmu;
+use crate::names::{VarRef, closest_names};
 use crate::value::Value;
 
-/// A variable of one FMU instance of a [`System`], written `instance.variable`.
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub struct VarRef {
-    /// The instance name.
-    pub fmu: String,
-    /// The variable name, as in the FMU's model description.
-    pub var: String,
-}
-
+/// Parsed here, not in [`crate::names`], which stays below the errors.
 impl VarRef {
-    /// `fmu.var`.
-    pub fn new(fmu: impl Into<String>, var: impl Into<String>) -> VarRef {
-        VarRef {
-            fmu: fmu.into(),
-            var: var.into(),
-        }
-    }
-
     /// Splits at the first dot: instance names have none, while variable names may (Modelica
     /// tools export `body.r[1]`).
     pub fn parse(s: &str) -> Result<VarRef> {
@@ -37,12 +21,6 @@ impl VarRef {
             }
             _ => Err(ErrorKind::NotAVarRef(s.to_owned()).into()),
         }
-    }
-}
-
-impl fmt::Display for VarRef {
-    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        write!(f, "{}.{}", self.fmu, self.var)
     }
 }
 

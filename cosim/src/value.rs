@@ -3,6 +3,9 @@
 //! Text is parsed once, at the edge ([`Value::parse`], by the variable's declared type), so a
 //! value never travels as a string between two typed ends. A Real may be written with a unit
 //! (`"25 ug"`, [`Value::parse_for`]), converted with the units the FMU itself declares.
+//!
+//! The [`Outputs`] of a communication point, what the master hands a run's callback, are
+//! values under their `instance.variable` names.
 
 use std::fmt;
 
@@ -137,6 +140,36 @@ impl From<&str> for Value {
 impl From<String> for Value {
     fn from(x: String) -> Value {
         Value::String(x)
+    }
+}
+
+/// The recorded variables at one communication point; the names are `instance.variable`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Outputs {
+    pub(crate) names: Vec<String>,
+    pub(crate) values: Vec<Value>,
+}
+
+impl Outputs {
+    /// `instance.variable` of each column.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+    /// The values, in the order of [`Outputs::names`].
+    pub fn values(&self) -> &[Value] {
+        &self.values
+    }
+    /// A value by name.
+    pub fn get(&self, name: &str) -> Option<&Value> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(&self.values[i])
+    }
+    /// A Real by name; `None` for an unknown name or another type.
+    pub fn real(&self, name: &str) -> Option<f64> {
+        match self.get(name)? {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        }
     }
 }
 

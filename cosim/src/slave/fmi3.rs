@@ -18,8 +18,7 @@ use std::path::{Path, PathBuf};
 use fmi_sys::fmi3 as c;
 use model_description::ModelDescription;
 
-use super::Status;
-use crate::error::{ArchiveError, CallStatus};
+use crate::error::{ArchiveError, CallStatus, Status};
 
 /// The function type inside one of the headers' `Option<fn>` typedefs.
 trait Callable {

@@ -17,10 +17,7 @@ use model_description::ModelDescription;
 use std::ffi::CString;
 use std::fmt;
 
-use crate::error::{ArchiveError, CallStatus};
-
-/// What a call returns: `Ok` for OK and Warning.
-pub(crate) type Status = std::result::Result<(), CallStatus>;
+use crate::error::{ArchiveError, CallStatus, Status};
 
 /// The FMI version of an FMU, from its model description's `fmiVersion`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
