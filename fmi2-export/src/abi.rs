@@ -1,13 +1,21 @@
-//! The C side of the FMI 2.0 interface: pointer checks, the logger, panic containment.
+//! The C side of the FMI 2.0 interface: its status codes, its logger ([`Fmi2`], the
+//! [`Version`] of the shared [`Component`]) and the body of every `fmi2*` function.
 //!
 //! Every function here is generic over the model and is called from the `#[no_mangle]` shims
 //! that [`crate::export_fmu!`] expands in the FMU crate. A function turns its pointers into
-//! slices, calls the safe [`Instance`] method, logs a failure and returns the status. A panic
-//! is caught, logged and answered with `fmi2Fatal`; it never unwinds into the importer.
+//! slices, calls the safe [`Instance`] method inside [`with`], which logs a failure and returns
+//! the status. A panic is caught, logged and answered with `fmi2Fatal`; it never unwinds into
+//! the importer. It must not know what FMI 3.0 does differently (`fmi3-export`).
 
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
+use fmi_export::component::{Component, Version, with};
+use fmi_export::ptr::{c_strings, copy_text, panic_message, slice, slice_mut, string, strings};
+use fmi_export::status::Failure;
+use fmi_export::{
+    CAT_ERROR, CAT_EVENTS, CAT_WARNING, Instance, LOG_CATEGORIES, Model, guid, shared,
+};
 pub use fmi_sys::fmi2 as sys;
 use sys::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2ComponentEnvironment,
@@ -15,21 +23,13 @@ use sys::{
     fmi2ValueReference,
 };
 
-use crate::instance::{Instance, LOG_CATEGORIES, Result, Snapshot};
-use crate::status::{Failure, Severity};
-use crate::{Model, describe, resource, serialize};
+use crate::resource;
 
 pub const OK: fmi2Status = sys::fmi2Status_fmi2OK;
 pub const WARNING: fmi2Status = sys::fmi2Status_fmi2Warning;
 pub const DISCARD: fmi2Status = sys::fmi2Status_fmi2Discard;
 pub const ERROR: fmi2Status = sys::fmi2Status_fmi2Error;
 pub const FATAL: fmi2Status = sys::fmi2Status_fmi2Fatal;
-
-const CAT_EVENTS: usize = 0;
-/// Also where discards go: a category of their own would change the model description.
-const CAT_WARNING: usize = 1;
-const CAT_ERROR: usize = 2;
-const CAT_FATAL: usize = 3;
 
 type LoggerFn = unsafe extern "C" fn(
     fmi2ComponentEnvironment,
@@ -42,7 +42,7 @@ type LoggerFn = unsafe extern "C" fn(
 
 /// The importer's logger, bound to one instance.
 #[derive(Clone)]
-struct Logger {
+pub struct Logger {
     callback: LoggerFn,
     env: fmi2ComponentEnvironment,
     name: CString,
@@ -68,132 +68,27 @@ impl Logger {
     }
 }
 
+/// FMI 2.0, as the [`Version`] of the shared [`Component`].
+pub struct Fmi2;
+
+impl Version for Fmi2 {
+    type Status = fmi2Status;
+    type Logger = Logger;
+    const OK: fmi2Status = OK;
+    const WARNING: fmi2Status = WARNING;
+    const DISCARD: fmi2Status = DISCARD;
+    const ERROR: fmi2Status = ERROR;
+    const FATAL: fmi2Status = FATAL;
+    const MAGIC_SALT: u64 = 0;
+    const NAMES: &'static fmi_export::Names = crate::NAMES;
+
+    fn log(logger: &Logger, status: fmi2Status, category: usize, message: &str) {
+        logger.log(status, category, message);
+    }
+}
+
 /// What `fmi2Component` points to.
-pub struct Component<M: Model> {
-    magic: u64,
-    logger: Logger,
-    instance: Instance<M>,
-    /// Keeps the strings of the last `fmi2GetString` alive, as FMI 2.0.4 §2.1.7 requires.
-    strings: Vec<CString>,
-}
-
-/// Tags a component with its model so that a foreign pointer is refused, not used.
-const fn magic<M: Model>() -> u64 {
-    serialize::fnv64(M::MODEL_IDENTIFIER.as_bytes())
-}
-
-impl<M: Model> Component<M> {
-    fn log(&self, status: fmi2Status, category: usize, message: &str) {
-        if self.instance.logs(category) {
-            self.logger.log(status, category, message);
-        }
-    }
-
-    /// Logs `failure` and returns its status; a fatal one leaves the instance unusable.
-    fn fail(&mut self, failure: &Failure) -> fmi2Status {
-        let (status, category) = match failure.severity {
-            Severity::Discard | Severity::Terminate => (DISCARD, CAT_WARNING),
-            Severity::Error => (ERROR, CAT_ERROR),
-            Severity::Fatal => {
-                self.instance.set_fatal();
-                (FATAL, CAT_FATAL)
-            }
-        };
-        self.log(status, category, &failure.message);
-        status
-    }
-
-    pub fn instance(&self) -> &Instance<M> {
-        &self.instance
-    }
-}
-
-pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    payload
-        .downcast_ref::<&str>()
-        .map(|s| (*s).to_owned())
-        .or_else(|| payload.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_owned())
-}
-
-/// Runs `f` on the component behind `c`, logging failures and containing panics.
-///
-/// # Safety
-/// `c` must be NULL or a pointer returned by [`instantiate`] for the same `M` and not yet freed.
-unsafe fn with<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    f: impl FnOnce(&mut Component<M>) -> Result<()>,
-) -> fmi2Status {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: by this function's contract `c` is a live `Box<Component<M>>` from `instantiate`;
-    // the magic check catches a component of another model passed by mistake.
-    let comp = unsafe { &mut *(c as *mut Component<M>) };
-    if comp.magic != magic::<M>() {
-        return ERROR;
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
-        Ok(Ok(())) => OK,
-        Ok(Err(failure)) => comp.fail(&failure),
-        Err(payload) => {
-            comp.instance.set_fatal();
-            let msg = format!("{function}: internal error: {}", panic_message(&*payload));
-            comp.logger.log(FATAL, CAT_FATAL, &msg);
-            FATAL
-        }
-    }
-}
-
-/// A C array as a slice; NULL is allowed only for an empty array.
-///
-/// # Safety
-/// A non-NULL `p` must point to `n` valid, initialized elements that outlive `'a`.
-pub unsafe fn slice<'a, T>(p: *const T, n: usize, function: &str, what: &str) -> Result<&'a [T]> {
-    if n == 0 {
-        Ok(&[])
-    } else if p.is_null() {
-        Err(Failure::error(format!(
-            "{function}: {what} is NULL but n = {n}"
-        )))
-    } else {
-        // SAFETY: non-NULL and, by this function's contract, valid for `n` elements.
-        Ok(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// # Safety
-/// As [`slice`], for writing.
-pub unsafe fn slice_mut<'a, T>(
-    p: *mut T,
-    n: usize,
-    function: &str,
-    what: &str,
-) -> Result<&'a mut [T]> {
-    if n == 0 {
-        Ok(&mut [])
-    } else if p.is_null() {
-        Err(Failure::error(format!(
-            "{function}: {what} is NULL but n = {n}"
-        )))
-    } else {
-        // SAFETY: non-NULL and, by this function's contract, valid for writing `n` elements.
-        Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
-
-/// # Safety
-/// A non-NULL `p` must be a NUL-terminated string.
-pub unsafe fn string<'a>(p: fmi2String, function: &str, what: &str) -> Result<&'a str> {
-    if p.is_null() {
-        return Err(Failure::error(format!("{function}: {what} is NULL")));
-    }
-    // SAFETY: non-NULL and NUL-terminated by this function's contract.
-    unsafe { CStr::from_ptr(p) }
-        .to_str()
-        .map_err(|_| Failure::error(format!("{function}: {what} is not valid UTF-8")))
-}
+pub type Fmi2Component<M> = Component<M, Fmi2>;
 
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
@@ -252,7 +147,7 @@ pub unsafe fn instantiate<M: Model>(
                 M::MODEL_IDENTIFIER
             ));
         }
-        let expected = describe::guid::<M>();
+        let expected = guid::<M>();
         // SAFETY: NULL or NUL-terminated as FMI requires.
         let given =
             unsafe { string(fmu_guid, "fmi2Instantiate", "fmuGUID") }.map_err(|f| f.message)?;
@@ -270,13 +165,13 @@ pub unsafe fn instantiate<M: Model>(
                 .map_err(|f| f.message)?;
             Some(resource::resource_path(uri)?)
         };
-        let comp = Box::new(Component::<M> {
-            magic: magic::<M>(),
+        let comp = Box::new(Fmi2Component::<M>::new(
             // The logger that reports refusals, already bound to this (non-empty) name.
-            logger: logger.clone(),
-            instance: Instance::new(name.to_owned(), resources.clone(), logging_on != 0),
-            strings: Vec::new(),
-        });
+            logger.clone(),
+            name.to_owned(),
+            resources.clone(),
+            logging_on != 0,
+        ));
         comp.log(
             OK,
             CAT_EVENTS,
@@ -300,19 +195,8 @@ pub unsafe fn instantiate<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of `M`; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: `c` came from `Box::into_raw` in `instantiate` and is freed once, by contract.
-    let comp = unsafe { &mut *(c as *mut Component<M>) };
-    if comp.magic != magic::<M>() {
-        return;
-    }
-    comp.magic = 0;
-    // SAFETY: as above; the magic was cleared so a second free is refused rather than repeated
-    // while the memory has not been reused.
-    let boxed = unsafe { Box::from_raw(c as *mut Component<M>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    // SAFETY: forwarded contract.
+    unsafe { fmi_export::component::free_instance::<M, Fmi2>(c) }
 }
 
 /// # Safety
@@ -326,8 +210,8 @@ pub unsafe fn set_debug_logging<M: Model>(
     const F: &str = "fmi2SetDebugLogging";
     // SAFETY: `c` and the array satisfy the contract of `with` and `slice` by ours.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::set_debug_logging(&mut comp.instance, logging_on != 0, n, categories, F)
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::set_debug_logging(&mut comp.instance, logging_on != 0, n, categories, F)
         })
     }
 }
@@ -340,7 +224,7 @@ macro_rules! simple {
         pub unsafe fn $fn<M: Model>(c: fmi2Component) -> fmi2Status {
             // SAFETY: forwarded contract.
             unsafe {
-                with::<M>(c, $name, |comp| {
+                with::<M, Fmi2>(c, $name, |comp| {
                     comp.instance.$method()?;
                     comp.log(OK, CAT_EVENTS, concat!($name, " done"));
                     Ok(())
@@ -375,7 +259,7 @@ pub unsafe fn setup_experiment<M: Model>(
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, "fmi2SetupExperiment", |comp| {
+        with::<M, Fmi2>(c, "fmi2SetupExperiment", |comp| {
             let stop = (stop_time_defined != 0).then_some(stop_time);
             comp.instance.setup_experiment(start_time, stop)
         })
@@ -393,7 +277,7 @@ pub unsafe fn get_real<M: Model>(
     const F: &str = "fmi2GetReal";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(value, n, F, "value")?;
             comp.instance.get_real(vrs, out)
@@ -412,7 +296,7 @@ pub unsafe fn get_integer<M: Model>(
     const F: &str = "fmi2GetInteger";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(value, n, F, "value")?;
             comp.instance.get_integer(vrs, out)
@@ -431,7 +315,7 @@ pub unsafe fn get_boolean<M: Model>(
     const F: &str = "fmi2GetBoolean";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(value, n, F, "value")?;
             let mut b = vec![false; n];
@@ -455,10 +339,10 @@ pub unsafe fn get_string<M: Model>(
     const F: &str = "fmi2GetString";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             let vrs = slice(vr, n, F, "vr")?;
             let out = slice_mut(value, n, F, "value")?;
-            comp.strings = crate::shared::c_strings(comp.instance.get_string(vrs)?);
+            comp.strings = c_strings(comp.instance.get_string(vrs)?);
             for (o, s) in out.iter_mut().zip(&comp.strings) {
                 *o = s.as_ptr();
             }
@@ -478,7 +362,7 @@ pub unsafe fn set_real<M: Model>(
     const F: &str = "fmi2SetReal";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             comp.instance
                 .set_real(slice(vr, n, F, "vr")?, slice(value, n, F, "value")?)
         })
@@ -496,7 +380,7 @@ pub unsafe fn set_integer<M: Model>(
     const F: &str = "fmi2SetInteger";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             comp.instance
                 .set_integer(slice(vr, n, F, "vr")?, slice(value, n, F, "value")?)
         })
@@ -514,7 +398,7 @@ pub unsafe fn set_boolean<M: Model>(
     const F: &str = "fmi2SetBoolean";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi2>(c, F, |comp| {
             let values: Vec<bool> = slice(value, n, F, "value")?
                 .iter()
                 .map(|&b| b != 0)
@@ -535,8 +419,8 @@ pub unsafe fn set_string<M: Model>(
     const F: &str = "fmi2SetString";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            let values = crate::shared::strings(value, n, F, "value")?;
+        with::<M, Fmi2>(c, F, |comp| {
+            let values = strings(value, n, F, "value")?;
             comp.instance.set_string(slice(vr, n, F, "vr")?, &values)
         })
     }
@@ -553,7 +437,7 @@ pub unsafe fn do_step<M: Model>(
     let mut warned = false;
     // SAFETY: forwarded contract.
     let status = unsafe {
-        with::<M>(c, "fmi2DoStep", |comp| {
+        with::<M, Fmi2>(c, "fmi2DoStep", |comp| {
             let warning = comp
                 .instance
                 .do_step(current_communication_point, communication_step_size)?;
@@ -578,35 +462,9 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::get_fmu_state(&mut comp.instance, state, F)
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::get_fmu_state(&mut comp.instance, state, F)
         })
-    }
-}
-
-/// Stores `snapshot` into `*state`: a new one for a NULL state, otherwise, as FMI 2.0.4 §2.1.8
-/// requires, the state given is overwritten in place.
-///
-/// # Safety
-/// `*state` NULL or a state this FMU returned for `M` and not yet freed.
-pub unsafe fn store_snapshot<M: Model>(state: &mut fmi2FMUstate, snapshot: Snapshot<M>) {
-    if state.is_null() {
-        *state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-    } else {
-        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module, so the old
-        // snapshot is dropped and the new one written in its place.
-        unsafe { *(*state as *mut Snapshot<M>) = snapshot };
-    }
-}
-
-/// # Safety
-/// `state` NULL or a state this FMU returned for `M` and not yet freed.
-pub unsafe fn snapshot_ref<'a, M: Model>(state: fmi2FMUstate, f: &str) -> Result<&'a Snapshot<M>> {
-    if state.is_null() {
-        Err(Failure::error(format!("{f}: FMUstate is NULL")))
-    } else {
-        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module.
-        Ok(unsafe { &*(state as *const Snapshot<M>) })
     }
 }
 
@@ -616,8 +474,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::set_fmu_state(&mut comp.instance, state, F)
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::set_fmu_state(&mut comp.instance, state, F)
         })
     }
 }
@@ -628,8 +486,8 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::free_fmu_state(&mut comp.instance, state, F)
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::free_fmu_state(&mut comp.instance, state, F)
         })
     }
 }
@@ -644,8 +502,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     const F: &str = "fmi2SerializedFMUstateSize";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::serialized_fmu_state_size(&mut comp.instance, state, size, F)
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::serialized_fmu_state_size(&mut comp.instance, state, size, F)
         })
     }
 }
@@ -661,14 +519,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     const F: &str = "fmi2SerializeFMUstate";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::serialize_fmu_state(
-                &mut comp.instance,
-                state,
-                buffer as *mut u8,
-                size,
-                F,
-            )
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::serialize_fmu_state(&mut comp.instance, state, buffer as *mut u8, size, F)
         })
     }
 }
@@ -684,14 +536,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     const F: &str = "fmi2DeSerializeFMUstate";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
-            crate::shared::deserialize_fmu_state(
-                &mut comp.instance,
-                buffer as *const u8,
-                size,
-                state,
-                F,
-            )
+        with::<M, Fmi2>(c, F, |comp| {
+            shared::deserialize_fmu_state(&mut comp.instance, buffer as *const u8, size, state, F)
         })
     }
 }
@@ -704,7 +550,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, function, |_| {
+        with::<M, Fmi2>(c, function, |_| {
             Err(Failure::error(format!(
                 "{function}: not supported by {} ({why})",
                 M::MODEL_IDENTIFIER
@@ -716,7 +562,7 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str)
 /// `fmi2GetXXXStatus`: our steps are synchronous, so only the last successful time and the
 /// terminated flag are defined; other kinds are "not available" (`fmi2Discard`). After a
 /// discarded step the time is that step's start, and the flag says whether the model asked
-/// to end there ([`Severity::Terminate`]).
+/// to end there ([`fmi_export::Severity::Terminate`]).
 ///
 /// # Safety
 /// `c` as in [`with`]; `value` valid for writing.
@@ -730,8 +576,9 @@ pub unsafe fn get_status<M: Model, T>(
     let mut available = true;
     // SAFETY: forwarded contract.
     let status = unsafe {
-        with::<M>(c, function, |comp| {
-            comp.instance.check(function, crate::state::get_status())?;
+        with::<M, Fmi2>(c, function, |comp| {
+            comp.instance
+                .check(function, fmi_export::state::get_status())?;
             let out = slice_mut(value, 1, function, "value")?;
             match answer(&comp.instance, kind) {
                 Some(v) => out[0] = v,
@@ -763,7 +610,7 @@ pub fn terminated<M: Model>(i: &Instance<M>, kind: fmi2StatusKind) -> Option<fmi
 /// `buffer` NULL or valid for writing `capacity` bytes.
 pub unsafe fn model_description_xml<M: Model>(buffer: *mut c_char, capacity: usize) -> usize {
     // SAFETY: forwarded contract.
-    unsafe { copy_text(describe::model_description_xml::<M>, buffer, capacity) }
+    unsafe { copy_text(crate::model_description_xml::<M>, buffer, capacity) }
 }
 
 /// The text of `documentation/index.html`, as [`model_description_xml`] gives the XML.
@@ -772,28 +619,5 @@ pub unsafe fn model_description_xml<M: Model>(buffer: *mut c_char, capacity: usi
 /// `buffer` NULL or valid for writing `capacity` bytes.
 pub unsafe fn documentation_html<M: Model>(buffer: *mut c_char, capacity: usize) -> usize {
     // SAFETY: forwarded contract.
-    unsafe { copy_text(describe::documentation_html::<M>, buffer, capacity) }
-}
-
-/// Copies the text `make` generates into `buffer` when it fits with its NUL; returns its length,
-/// 0 when it cannot be generated.
-///
-/// # Safety
-/// `buffer` NULL or valid for writing `capacity` bytes.
-pub unsafe fn copy_text(
-    make: fn() -> std::result::Result<String, String>,
-    buffer: *mut c_char,
-    capacity: usize,
-) -> usize {
-    let Ok(Ok(text)) = catch_unwind(make) else {
-        return 0;
-    };
-    if !buffer.is_null() && capacity > text.len() {
-        // SAFETY: `buffer` holds at least `capacity > text.len()` bytes by contract.
-        unsafe {
-            std::ptr::copy_nonoverlapping(text.as_ptr(), buffer as *mut u8, text.len());
-            *buffer.add(text.len()) = 0;
-        }
-    }
-    text.len()
+    unsafe { copy_text(crate::documentation_html::<M>, buffer, capacity) }
 }

@@ -1,111 +1,61 @@
-//! The FMI 2.0 Co-Simulation export layer of Schuler. It must not know any model's physics,
-//! nor how FMUs are packed, imported or flown: those are the FMU crates', `cosim`'s and the
-//! app's.
+//! The FMI 2.0 Co-Simulation export layer of Schuler: the C entry points of FMI 2.0
+//! ([`abi`]), expanded in an FMU crate by [`export_fmu!`], and the FMI 2.0 model description.
+//! Everything the two FMI versions share (the model trait, the variable table, the instance
+//! and its state machine, FMU states, the model description built from the table) is
+//! `fmi-export`'s. It must not know any model's physics, nor how FMUs are packed, imported or
+//! flown: those are the FMU crates', `cosim`'s and the app's.
 //!
-//! An FMU crate implements [`Model`] — its variable table, how it builds itself from the
-//! parameters, and its step — and calls [`export_fmu!`] once. Everything FMI is here: the C entry
-//! points, the state machine, argument checks, logging, FMU state get/set/serialize, and the
-//! `modelDescription.xml` generated from the same table.
-//!
-//! A model says how a step went with [`Done`] or a [`Failure`] of some [`Severity`]; the
-//! [`status`] module maps each to its FMI status and state.
-//!
-//! Value references are indices into [`Model::VARIABLES`]; a model names them with
-//! [`vr_of`] so that a renamed variable fails to compile instead of reading the wrong slot.
+//! An FMU crate implements [`fmi_export::Model`] and calls [`export_fmu!`] once.
 
 pub mod abi;
-mod describe;
-mod documentation;
 mod exports;
-mod instance;
 mod resource;
-mod serialize;
-pub mod shared;
-pub mod state;
-pub mod status;
-mod values;
-mod var;
 
-pub use describe::{documentation_html, guid, model_description, model_description_xml};
-pub use instance::{Instance, LOG_CATEGORIES, Names, Snapshot};
-pub use model_description::{Causality, Initial, Variability};
+use fmi_export::{Model, Names};
+
 pub use resource::resource_path;
-pub use serialize::{deserialize, serialize};
-pub use status::{Done, Failure, Severity};
-pub use values::Values;
-pub use var::{Kind, Var, VarType, vr_of};
 
-/// What a model may know about its instance when it builds itself.
-#[derive(Debug, Clone, Copy)]
-pub struct Context<'a> {
-    pub instance_name: &'a str,
-    /// The unpacked `resources/` folder, when the importer gave one.
-    pub resources: Option<&'a std::path::Path>,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
+/// The FMI 2.0 functions' names, for the messages of an [`fmi_export::Instance`].
+pub const NAMES: &Names = &Names {
+    set_debug_logging: "fmi2SetDebugLogging",
+    setup_experiment: "fmi2SetupExperiment",
+    enter_initialization_mode: "fmi2EnterInitializationMode",
+    exit_initialization_mode: "fmi2ExitInitializationMode",
+    terminate: "fmi2Terminate",
+    reset: "fmi2Reset",
+    get_real: "fmi2GetReal",
+    get_integer: "fmi2GetInteger",
+    get_boolean: "fmi2GetBoolean",
+    get_string: "fmi2GetString",
+    set_real: "fmi2SetReal",
+    set_integer: "fmi2SetInteger",
+    set_boolean: "fmi2SetBoolean",
+    set_string: "fmi2SetString",
+    do_step: "fmi2DoStep",
+    get_fmu_state: "fmi2GetFMUstate",
+    set_fmu_state: "fmi2SetFMUstate",
+};
+
+/// The FMI 2.0 model description of `M`, from its variable table.
+pub fn model_description<M: Model>() -> Result<model_description::ModelDescription, String> {
+    fmi_export::model_description::<M>(&format!(
+        "Schuler fmi2-export {}",
+        env!("CARGO_PKG_VERSION")
+    ))
 }
 
-/// The `DefaultExperiment` of the model description.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Experiment {
-    pub start_time: f64,
-    pub stop_time: f64,
-    pub step_size: f64,
+/// The XML text of `modelDescription.xml`.
+pub fn model_description_xml<M: Model>() -> Result<String, String> {
+    model_description::<M>()?
+        .to_xml()
+        .map_err(|e| e.to_string())
 }
 
-/// A co-simulation model: a variable table, an initialization and a step.
-///
-/// The model is rebuilt by [`Model::initialize`] from the values of its parameters whenever
-/// they change before the end of initialization, and it is cloned and serialized as part of the
-/// FMU state, so it holds only plain data.
-pub trait Model: Sized + Clone + serde::Serialize + serde::de::DeserializeOwned + 'static {
-    const MODEL_NAME: &'static str;
-    /// The FMI `modelIdentifier`: the name of the shared library in the FMU.
-    const MODEL_IDENTIFIER: &'static str;
-    const DESCRIPTION: &'static str;
-    const VERSION: &'static str;
-    const VARIABLES: &'static [Var];
-    const DEFAULT_EXPERIMENT: Experiment;
-    /// Whether an output read between steps depends on the inputs set since the last step
-    /// (direct feedthrough): true only when [`Model::refresh_outputs`] reads inputs. It decides
-    /// the `dependencies` of `<ModelStructure>`: with `false` no output depends on any input.
-    const DIRECT_FEEDTHROUGH: bool;
-    /// Where the equations come from (papers, books, standards, with sections), one a line of
-    /// the list in `documentation/index.html`.
-    const SOURCES: &'static [&'static str] = &[];
-
-    /// Builds the model from the parameter and input values at the start time and writes the
-    /// initial outputs. An `Err` names the offending parameter and its valid range; it is an
-    /// fmi2Error (a discard counts as one: there is no step to retry) or an fmi2Fatal, see
-    /// [`Severity`]. A `String` or `&str` converts into an error with `?` or `.into()`.
-    fn initialize(ctx: &Context, values: &mut Values) -> Result<Self, Failure>;
-
-    /// Advances from `t` to `t + h`: reads the inputs from `values` and writes the outputs, or
-    /// leaves the costly ones to [`Model::refresh_outputs`].
-    ///
-    /// [`Done::Warning`] reports a step taken with a caveat (fmi2Warning). A [`Failure`] of
-    /// severity [`Severity::Discard`] or [`Severity::Terminate`] means the step was not taken:
-    /// return it before changing the model, since the instance stays at `t` and the master may
-    /// read the outputs there. The table of [`crate::status`] gives every mapping.
-    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<Done, Failure>;
-
-    /// The group of outputs that [`Model::refresh_outputs`] computes a variable in, as a bit
-    /// (bits 0–30); 0 for one in no group. The FMI layer ORs the groups of the value
-    /// references a get asks for in the pass that checks them.
-    fn output_group(_vr: u32) -> u32 {
-        0
-    }
-
-    /// Writes outputs computed only when read, so that a master that reads a model's outputs
-    /// only at its output interval, or only some of them, does not pay for all at every step.
-    ///
-    /// Called after a step, before an `fmi2GetXXX` that reads outputs, with the
-    /// [`Model::output_group`]s of the value references asked for ORed together; it must
-    /// write at least those groups (a model without groups: all its outputs). Returns whether
-    /// every output is now current: until it does, the next read calls it again.
-    fn refresh_outputs(&mut self, _values: &mut Values, _groups: u32) -> bool {
-        true
-    }
+/// The text of `documentation/index.html`, from the FMI 2.0 model description.
+pub fn documentation_html<M: Model>() -> Result<String, String> {
+    Ok(fmi_export::documentation_html::<M>(
+        &model_description::<M>()?,
+    ))
 }
 
 /// Exports every FMI 2.0 function for `$model` from the cdylib this is expanded in.

@@ -1,18 +1,21 @@
-//! The C side of the FMI 3.0 Co-Simulation interface: pointer checks, the log-message
-//! callback, panic containment. As in `fmi2-export`, each function turns its pointers into
-//! slices, calls the shared [`Instance`] and logs a failure; no panic unwinds into the importer.
+//! The C side of the FMI 3.0 Co-Simulation interface: its status codes, its log-message
+//! callback ([`Fmi3`], the [`Version`] of the shared [`Component`]) and the body of every
+//! `fmi3*` function. As in `fmi2-export`, each function turns its pointers into slices, calls
+//! the shared [`fmi_export::Instance`] inside [`with`], which logs a failure; no panic unwinds
+//! into the importer. It must not know what FMI 2.0 does differently (`fmi2-export`).
 
 use std::ffi::{CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use fmi2_export::abi::{panic_message, slice, slice_mut, string};
-use fmi2_export::shared;
-use fmi2_export::status::{Failure, Severity};
-use fmi2_export::{Instance, LOG_CATEGORIES, Model, Names, state};
+use fmi_export::component::{Component, Version, with};
+use fmi_export::ptr::{c_strings, copy_text, panic_message, slice, slice_mut, string, strings};
+use fmi_export::status::Failure;
+use fmi_export::{
+    CAT_ERROR, CAT_EVENTS, CAT_FATAL, CAT_WARNING, LOG_CATEGORIES, Model, Result, guid, shared,
+    state,
+};
 
 use crate::time_vr;
-
-type Result<T> = std::result::Result<T, Failure>;
 
 pub type Fmi3Instance = *mut c_void;
 pub type Fmi3InstanceEnvironment = *mut c_void;
@@ -29,14 +32,9 @@ pub const DISCARD: Fmi3Status = 2;
 pub const ERROR: Fmi3Status = 3;
 pub const FATAL: Fmi3Status = 4;
 
-const CAT_EVENTS: usize = 0;
-const CAT_WARNING: usize = 1;
-const CAT_ERROR: usize = 2;
-const CAT_FATAL: usize = 3;
-
 /// The importer's log-message callback, bound to one instance.
 #[derive(Clone, Copy)]
-struct Logger {
+pub struct Logger {
     callback: Fmi3LogMessageCallback,
     env: Fmi3InstanceEnvironment,
 }
@@ -55,79 +53,28 @@ impl Logger {
     }
 }
 
+/// FMI 3.0, as the [`Version`] of the shared [`Component`].
+pub struct Fmi3;
+
+impl Version for Fmi3 {
+    type Status = Fmi3Status;
+    type Logger = Logger;
+    const OK: Fmi3Status = OK;
+    const WARNING: Fmi3Status = WARNING;
+    const DISCARD: Fmi3Status = DISCARD;
+    const ERROR: Fmi3Status = ERROR;
+    const FATAL: Fmi3Status = FATAL;
+    /// So that this model's FMI 2.0 component is refused by the FMI 3.0 functions.
+    const MAGIC_SALT: u64 = 0x3333;
+    const NAMES: &'static fmi_export::Names = crate::NAMES;
+
+    fn log(logger: &Logger, status: Fmi3Status, category: usize, message: &str) {
+        logger.log(status, category, message);
+    }
+}
+
 /// What `fmi3Instance` points to.
-pub struct Component<M: Model> {
-    magic: u64,
-    logger: Logger,
-    instance: Instance<M>,
-    /// Keeps the strings of the last `fmi3GetString` alive until the next call.
-    strings: Vec<CString>,
-}
-
-/// Tags a component with its model and FMI version, so that a foreign pointer (another model's,
-/// or this model's FMI 2.0 component) is refused, not used.
-const fn magic<M: Model>() -> u64 {
-    let bytes = M::MODEL_IDENTIFIER.as_bytes();
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ 0x3333;
-    let mut i = 0;
-    while i < bytes.len() {
-        h ^= bytes[i] as u64;
-        h = h.wrapping_mul(0x0100_0000_01b3);
-        i += 1;
-    }
-    h
-}
-
-impl<M: Model> Component<M> {
-    fn log(&self, status: Fmi3Status, category: usize, message: &str) {
-        if self.instance.logs(category) {
-            self.logger.log(status, category, message);
-        }
-    }
-
-    fn fail(&mut self, failure: &Failure) -> Fmi3Status {
-        let (status, category) = match failure.severity {
-            Severity::Discard | Severity::Terminate => (DISCARD, CAT_WARNING),
-            Severity::Error => (ERROR, CAT_ERROR),
-            Severity::Fatal => {
-                self.instance.set_fatal();
-                (FATAL, CAT_FATAL)
-            }
-        };
-        self.log(status, category, &failure.message);
-        status
-    }
-}
-
-/// Runs `f` on the component behind `c`, logging failures and containing panics.
-///
-/// # Safety
-/// `c` must be NULL or a pointer returned by [`instantiate`] for the same `M` and not yet freed.
-unsafe fn with<M: Model>(
-    c: Fmi3Instance,
-    function: &str,
-    f: impl FnOnce(&mut Component<M>) -> Result<()>,
-) -> Fmi3Status {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: by contract `c` is a live `Box<Component<M>>` from `instantiate`; the magic check
-    // catches a component of another model or version passed by mistake.
-    let comp = unsafe { &mut *(c as *mut Component<M>) };
-    if comp.magic != magic::<M>() {
-        return ERROR;
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *comp))) {
-        Ok(Ok(())) => OK,
-        Ok(Err(failure)) => comp.fail(&failure),
-        Err(payload) => {
-            comp.instance.set_fatal();
-            let msg = format!("{function}: internal error: {}", panic_message(&*payload));
-            comp.logger.log(FATAL, CAT_FATAL, &msg);
-            FATAL
-        }
-    }
-}
+pub type Fmi3Component<M> = Component<M, Fmi3>;
 
 pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
@@ -157,7 +104,7 @@ pub unsafe fn instantiate<M: Model>(
         if name.is_empty() {
             return Err("instanceName is empty".to_owned());
         }
-        let expected = fmi2_export::guid::<M>();
+        let expected = guid::<M>();
         // SAFETY: NULL or NUL-terminated as FMI requires.
         let given = unsafe { string(token, F, "instantiationToken") }.map_err(|f| f.message)?;
         if given != expected {
@@ -173,17 +120,12 @@ pub unsafe fn instantiate<M: Model>(
             let p = unsafe { string(resource_path, F, "resourcePath") }.map_err(|f| f.message)?;
             Some(std::path::PathBuf::from(p))
         };
-        let comp = Box::new(Component::<M> {
-            magic: magic::<M>(),
+        let comp = Box::new(Fmi3Component::<M>::new(
             logger,
-            instance: Instance::with_names(
-                name.to_owned(),
-                resources.clone(),
-                logging_on,
-                &Names::FMI3,
-            ),
-            strings: Vec::new(),
-        });
+            name.to_owned(),
+            resources.clone(),
+            logging_on,
+        ));
         comp.log(
             OK,
             CAT_EVENTS,
@@ -214,18 +156,8 @@ pub unsafe fn instantiate<M: Model>(
 /// # Safety
 /// `c` must be NULL or a live component of `M`; it is invalid afterwards.
 pub unsafe fn free_instance<M: Model>(c: Fmi3Instance) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: `c` came from `Box::into_raw` in `instantiate` and is freed once, by contract.
-    let comp = unsafe { &mut *(c as *mut Component<M>) };
-    if comp.magic != magic::<M>() {
-        return;
-    }
-    comp.magic = 0;
-    // SAFETY: as above; the magic was cleared so that a second free is refused.
-    let boxed = unsafe { Box::from_raw(c as *mut Component<M>) };
-    let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    // SAFETY: forwarded contract.
+    unsafe { fmi_export::component::free_instance::<M, Fmi3>(c) }
 }
 
 /// # Safety
@@ -239,7 +171,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     const F: &str = "fmi3SetDebugLogging";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::set_debug_logging(&mut comp.instance, logging_on, n, categories, F)
         })
     }
@@ -260,7 +192,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, "fmi3EnterInitializationMode", |comp| {
+        with::<M, Fmi3>(c, "fmi3EnterInitializationMode", |comp| {
             comp.instance
                 .setup_experiment(start_time, stop_time_defined.then_some(stop_time))?;
             comp.instance.enter_initialization_mode()?;
@@ -277,7 +209,7 @@ macro_rules! simple {
         pub unsafe fn $fn<M: Model>(c: Fmi3Instance) -> Fmi3Status {
             // SAFETY: forwarded contract.
             unsafe {
-                with::<M>(c, $name, |comp| {
+                with::<M, Fmi3>(c, $name, |comp| {
                     comp.instance.$method()?;
                     comp.log(OK, CAT_EVENTS, concat!($name, " done"));
                     Ok(())
@@ -327,7 +259,7 @@ pub unsafe fn get_float64<M: Model>(
     const F: &str = "fmi3GetFloat64";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             let out = slice_mut(value, n, F, "values")?;
             let time = time_vr::<M>();
@@ -361,7 +293,7 @@ pub unsafe fn get_int32<M: Model>(
     const F: &str = "fmi3GetInt32";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             comp.instance
                 .get_integer(vrs, slice_mut(value, n, F, "values")?)
@@ -381,7 +313,7 @@ pub unsafe fn get_boolean<M: Model>(
     const F: &str = "fmi3GetBoolean";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             comp.instance
                 .get_boolean(vrs, slice_mut(value, n, F, "values")?)
@@ -401,10 +333,10 @@ pub unsafe fn get_string<M: Model>(
     const F: &str = "fmi3GetString";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             let out = slice_mut(value, n, F, "values")?;
-            comp.strings = shared::c_strings(comp.instance.get_string(vrs)?);
+            comp.strings = c_strings(comp.instance.get_string(vrs)?);
             for (o, s) in out.iter_mut().zip(&comp.strings) {
                 *o = s.as_ptr();
             }
@@ -436,7 +368,7 @@ pub unsafe fn set_float64<M: Model>(
     const F: &str = "fmi3SetFloat64";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             if vrs.contains(&time_vr::<M>()) {
                 comp.instance.check(F, state::set_values())?;
@@ -459,7 +391,7 @@ pub unsafe fn set_int32<M: Model>(
     const F: &str = "fmi3SetInt32";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             comp.instance
                 .set_integer(vrs, slice(value, n, F, "values")?)
@@ -480,7 +412,7 @@ pub unsafe fn set_boolean<M: Model>(
     // SAFETY: forwarded contract. A C `bool` that is not 0 or 1 would be undefined behaviour
     // in Rust, so the bytes are read as `u8`.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
             let values: Vec<bool> = slice(value as *const u8, n, F, "values")?
                 .iter()
@@ -503,9 +435,9 @@ pub unsafe fn set_string<M: Model>(
     const F: &str = "fmi3SetString";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             let vrs = vrs_of(vr, n, n_values, F)?;
-            let values = shared::strings(value, n, F, "values")?;
+            let values = strings(value, n, F, "values")?;
             comp.instance.set_string(vrs, &values)
         })
     }
@@ -524,7 +456,7 @@ pub unsafe fn no_such_type<M: Model>(
 ) -> Fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, function, |comp| {
+        with::<M, Fmi3>(c, function, |comp| {
             comp.instance.check(function, state::alive())?;
             let vrs = slice(vr, n, function, "valueReferences")?;
             match vrs.first() {
@@ -560,7 +492,7 @@ pub unsafe fn do_step<M: Model>(
     let mut time = None;
     // SAFETY: forwarded contract.
     let status = unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             for (p, what) in [
                 (event_handling_needed, "eventHandlingNeeded"),
                 (terminate_simulation, "terminateSimulation"),
@@ -604,7 +536,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi3Instance, state: *mut Fmi3FmuState)
     const F: &str = "fmi3GetFMUState";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::get_fmu_state(&mut comp.instance, state, F)
         })
     }
@@ -616,7 +548,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi3Instance, state: Fmi3FmuState) -> F
     const F: &str = "fmi3SetFMUState";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::set_fmu_state(&mut comp.instance, state, F)
         })
     }
@@ -628,7 +560,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi3Instance, state: *mut Fmi3FmuState
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::free_fmu_state(&mut comp.instance, state, F)
         })
     }
@@ -644,7 +576,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     const F: &str = "fmi3SerializedFMUStateSize";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::serialized_fmu_state_size(&mut comp.instance, state, size, F)
         })
     }
@@ -661,7 +593,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     const F: &str = "fmi3SerializeFMUState";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::serialize_fmu_state(&mut comp.instance, state, buffer, size, F)
         })
     }
@@ -678,7 +610,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     const F: &str = "fmi3DeserializeFMUState";
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, F, |comp| {
+        with::<M, Fmi3>(c, F, |comp| {
             shared::deserialize_fmu_state(&mut comp.instance, buffer, size, state, F)
         })
     }
@@ -692,7 +624,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 pub unsafe fn unsupported<M: Model>(c: Fmi3Instance, function: &str, why: &str) -> Fmi3Status {
     // SAFETY: forwarded contract.
     unsafe {
-        with::<M>(c, function, |_| {
+        with::<M, Fmi3>(c, function, |_| {
             Err(Failure::error(format!(
                 "{function}: not supported by {} ({why})",
                 M::MODEL_IDENTIFIER
@@ -708,5 +640,5 @@ pub unsafe fn unsupported<M: Model>(c: Fmi3Instance, function: &str, why: &str) 
 /// `buffer` NULL or valid for writing `capacity` bytes.
 pub unsafe fn model_description_xml<M: Model>(buffer: *mut c_char, capacity: usize) -> usize {
     // SAFETY: forwarded contract.
-    unsafe { fmi2_export::abi::copy_text(crate::model_description_xml::<M>, buffer, capacity) }
+    unsafe { copy_text(crate::model_description_xml::<M>, buffer, capacity) }
 }

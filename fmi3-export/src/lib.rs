@@ -1,13 +1,15 @@
 //! The FMI 3.0 Co-Simulation export layer of Schuler, beside `fmi2-export` and over the same
-//! [`Model`] implementations: an FMU crate that calls [`fmi2_export::export_fmu!`] calls
+//! [`Model`] implementations: an FMU crate that calls `fmi2_export::export_fmu!` calls
 //! [`export_fmu3!`] too, and its one shared library then exports both `fmi2*` and `fmi3*`
 //! functions, packaged as an FMI 2.0 FMU (`binaries/linux64/`) and an FMI 3.0 FMU
-//! (`binaries/x86_64-linux/`).
+//! (`binaries/x86_64-linux/`). It must not know what FMI 2.0 does differently
+//! (`fmi2-export`), nor any model's physics.
 //!
-//! Shared with FMI 2.0, from `fmi2-export`: the model trait, the variable table, the
-//! [`Instance`] with its state machine, argument and value checks and messages (named with the
-//! FMI 3.0 functions, [`fmi2_export::Names::FMI3`]), FMU state snapshots and their serialized
-//! form. Here: the C entry points of FMI 3.0 ([`abi`]) and the FMI 3.0 model description.
+//! Shared with FMI 2.0, from `fmi-export`: the model trait, the variable table, the
+//! [`fmi_export::Instance`] with its state machine, argument and value checks and messages
+//! (named with the FMI 3.0 functions, [`NAMES`]), the component behind the C pointer, FMU
+//! state snapshots and their serialized form. Here: the C entry points of FMI 3.0 ([`abi`])
+//! and the FMI 3.0 model description.
 //!
 //! The FMI 3.0 states map onto the shared ones: Instantiated, Initialization Mode, Step Mode
 //! (FMI 2.0's stepComplete), Terminated, Error and Fatal. There is no Event Mode
@@ -22,9 +24,29 @@
 pub mod abi;
 mod exports;
 
+use fmi_export::{Model, Names};
 use model_description as md;
 
-pub use fmi2_export::{Instance, Model};
+/// The FMI 3.0 functions' names, for the messages of an [`fmi_export::Instance`].
+pub const NAMES: &Names = &Names {
+    set_debug_logging: "fmi3SetDebugLogging",
+    setup_experiment: "fmi3EnterInitializationMode",
+    enter_initialization_mode: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    terminate: "fmi3Terminate",
+    reset: "fmi3Reset",
+    get_real: "fmi3GetFloat64",
+    get_integer: "fmi3GetInt32",
+    get_boolean: "fmi3GetBoolean",
+    get_string: "fmi3GetString",
+    set_real: "fmi3SetFloat64",
+    set_integer: "fmi3SetInt32",
+    set_boolean: "fmi3SetBoolean",
+    set_string: "fmi3SetString",
+    do_step: "fmi3DoStep",
+    get_fmu_state: "fmi3GetFMUState",
+    set_fmu_state: "fmi3SetFMUState",
+};
 
 /// The value reference of the independent variable `time`: one past the variable table.
 pub const fn time_vr<M: Model>() -> u32 {
@@ -33,8 +55,10 @@ pub const fn time_vr<M: Model>() -> u32 {
 
 /// The FMI 3.0 model description of `M`: FMI 2.0's, from the same table, with `time` added.
 pub fn model_description<M: Model>() -> Result<md::ModelDescription, String> {
-    let mut d = fmi2_export::model_description::<M>()?;
-    d.generation_tool = Some(format!("Schuler fmi3-export {}", env!("CARGO_PKG_VERSION")));
+    let mut d = fmi_export::model_description::<M>(&format!(
+        "Schuler fmi3-export {}",
+        env!("CARGO_PKG_VERSION")
+    ))?;
     d.model_variables.push(md::ScalarVariable {
         name: "time".to_owned(),
         value_reference: time_vr::<M>(),

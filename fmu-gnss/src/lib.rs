@@ -17,7 +17,7 @@
 //!
 //! It knows the truth only through its inputs and must not know the INS or the master.
 
-use fmi2_export::{Context, Done, Experiment, Failure, Model, Values, Var, export_fmu, vr_of};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var, vr_of};
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
@@ -403,7 +403,7 @@ impl Model for Gnss {
     }
 }
 
-export_fmu!(Gnss);
+fmi2_export::export_fmu!(Gnss);
 fmi3_export::export_fmu3!(Gnss);
 
 #[cfg(test)]

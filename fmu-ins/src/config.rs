@@ -3,7 +3,7 @@
 //! The FMI layer has already checked each Real against its range when it was set; what is
 //! left is the choices among names, refused here with the parameter and the valid names.
 
-use fmi2_export::Values;
+use fmi_export::Values;
 use nalgebra::{Matrix3, Vector3};
 use schuler_nav::attitude::Euler;
 use schuler_nav::gravity::GravityModel;

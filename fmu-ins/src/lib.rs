@@ -16,7 +16,7 @@ pub mod imu;
 pub mod variables;
 pub mod vertical;
 
-use fmi2_export::{Context, Done, Experiment, Failure, Model, Values, Var, export_fmu};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var};
 use nalgebra::{Matrix3, Vector3};
 use schuler_nav::Llh;
 use schuler_nav::attitude::{Euler, c_nb_from_euler};
@@ -531,7 +531,7 @@ impl Model for Ins {
     }
 }
 
-export_fmu!(Ins);
+fmi2_export::export_fmu!(Ins);
 fmi3_export::export_fmu3!(Ins);
 
 #[cfg(test)]

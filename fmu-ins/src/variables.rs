@@ -6,7 +6,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use fmi2_export::{Var, vr_of};
+use fmi_export::{Var, vr_of};
 
 macro_rules! triad_params {
     ($p:literal, $unit:literal, $display:literal, $what:literal) => {

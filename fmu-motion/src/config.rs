@@ -3,7 +3,7 @@
 //! The FMI layer has checked each Real against its range when it was set; what is left is
 //! what ranges alone cannot say: that the legs' limits are in order and hold the neutral pose.
 
-use fmi2_export::Values;
+use fmi_export::Values;
 
 use crate::platform::Geometry;
 use crate::variables as vr;

@@ -29,7 +29,7 @@ pub mod variables;
 pub mod vestibular;
 pub mod washout;
 
-use fmi2_export::{Context, Done, Experiment, Failure, Model, Values, Var, export_fmu};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -188,7 +188,7 @@ impl Model for Motion {
     }
 }
 
-export_fmu!(Motion);
+fmi2_export::export_fmu!(Motion);
 fmi3_export::export_fmu3!(Motion);
 
 #[cfg(test)]

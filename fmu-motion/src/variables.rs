@@ -4,7 +4,7 @@
 //! The table's order is the value references' order and is part of the FMU's interface (its
 //! GUID hashes it): new variables go at the end.
 
-use fmi2_export::{Var, vr_of};
+use fmi_export::{Var, vr_of};
 
 use crate::platform::{BASE_ANGLES_DEG, PLATFORM_ANGLES_DEG};
 use crate::washout::G0;

@@ -15,7 +15,7 @@ pub mod trajectory;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use fmi2_export::{Context, Done, Experiment, Failure, Model, Values, Var, export_fmu, vr_of};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var, vr_of};
 use schuler_nav::gravity::GravityModel;
 use serde::{Deserialize, Serialize};
 
@@ -400,7 +400,7 @@ impl Model for Truth {
     }
 }
 
-export_fmu!(Truth);
+fmi2_export::export_fmu!(Truth);
 fmi3_export::export_fmu3!(Truth);
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use fmi2_export::state::State;
+use fmi_export::state::State;
 
 /// A custom mission with every parameter away from its default.
 const CUSTOM: [P<'static>; 8] = [

@@ -1,10 +1,10 @@
 //! Shared helpers for the truth FMU's integration tests: an FMI instance driven through the safe
-//! `fmi2_export::Instance` API (so the real parameter checks and initialization run), and the
+//! `fmi_export::Instance` API (so the real parameter checks and initialization run), and the
 //! earth model typed fresh, independently of `schuler_nav`, for expected values.
 
 #![allow(dead_code)]
 
-use fmi2_export::{Failure, Instance, Model};
+use fmi_export::{Failure, Instance, Model};
 use nalgebra::{Matrix3, Vector3};
 use truth::Truth;
 
@@ -129,7 +129,7 @@ pub fn set(inst: &mut Instance<Truth>, p: P) -> Result<(), Failure> {
 
 /// An instance in initialization mode (setup done, nothing set yet).
 pub fn instance() -> Instance<Truth> {
-    let mut inst = Instance::<Truth>::new("test".into(), None, false);
+    let mut inst = Instance::<Truth>::new("test".into(), None, false, fmi2_export::NAMES);
     inst.setup_experiment(0.0, None).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst

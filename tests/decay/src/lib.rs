@@ -6,9 +6,7 @@
 //! `fail_with` and `fail_after` make its steps end with another status than fmi2OK, so that
 //! the tests see how the FMI layer maps what a model returns.
 
-use fmi2_export::{
-    Context, Done, Experiment, Failure, Model, Severity, Values, Var, export_fmu, vr_of,
-};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Severity, Values, Var, vr_of};
 use serde::{Deserialize, Serialize};
 
 const VARIABLES: &[Var] = &[
@@ -202,5 +200,5 @@ impl Model for Decay {
     }
 }
 
-export_fmu!(Decay);
+fmi2_export::export_fmu!(Decay);
 fmi3_export::export_fmu3!(Decay);

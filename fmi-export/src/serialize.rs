@@ -1,18 +1,23 @@
 //! The byte format of `fmi2SerializeFMUstate`: a header that ties the state to this model,
 //! a postcard payload, and a checksum so that a corrupt buffer is refused rather than loaded.
 
-use crate::Model;
 use crate::describe::guid_hash;
 use crate::instance::Snapshot;
+use crate::model::Model;
 
 const MAGIC: &[u8; 8] = b"SCHULER1";
 const HEADER: usize = 8 + 16 + 8;
 const TRAILER: usize = 8;
 
-/// FNV-1a, 64 bit: enough to catch corruption, not meant against forgery. A `const fn` (hence
-/// the `while` loop) because it also tags components, see `abi::magic`.
+/// FNV-1a, 64 bit: enough to catch corruption, not meant against forgery.
 pub(crate) const fn fnv64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    fnv64_salted(0, bytes)
+}
+
+/// [`fnv64`] from its offset basis XOR `salt`. A `const fn` (hence the `while` loop) because it
+/// also tags components, see `component::magic`.
+pub(crate) const fn fnv64_salted(salt: u64, bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ salt;
     let mut i = 0;
     while i < bytes.len() {
         h ^= bytes[i] as u64;

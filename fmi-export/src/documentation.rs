@@ -1,10 +1,11 @@
 //! `documentation/index.html`: what the FMU is, every variable of its table with causality,
 //! variability, type, unit, range, start and description, and the sources of its equations.
-//! Generated from the same model description as `modelDescription.xml`, so the two agree.
+//! Generated from the same model description as `modelDescription.xml`, so the two agree. It
+//! must not know XML nor any C interface.
 
 use model_description as md;
 
-use crate::Model;
+use crate::model::Model;
 
 /// Escapes text for HTML element content and attribute values.
 fn esc(s: &str) -> String {

@@ -211,7 +211,8 @@ impl Var {
     }
 }
 
-/// Finds a variable's value reference by name; for models reading their own table.
+/// Finds a variable's value reference by name; for models reading their own table. In a
+/// `const` a name not in the table is a compile error.
 pub const fn vr_of(table: &[Var], name: &str) -> u32 {
     let mut i = 0;
     while i < table.len() {
@@ -221,6 +222,34 @@ pub const fn vr_of(table: &[Var], name: &str) -> u32 {
         i += 1;
     }
     panic!("variable not in table")
+}
+
+/// The value references of `names`, in their order: a triad (`["f_x", "f_y", "f_z"]`) or any
+/// group a model reads together. In a `const` a name not in the table is a compile error.
+pub const fn vrs_of<const N: usize>(table: &[Var], names: [&str; N]) -> [u32; N] {
+    let mut out = [0; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = vr_of(table, names[i]);
+        i += 1;
+    }
+    out
+}
+
+/// The first value reference of a run: `names` must follow each other in the table in this
+/// order (in a `const`, a compile error if they do not), so that [`crate::Values::real_run`]
+/// and [`crate::Values::set_real_run`] reach them all from it.
+pub const fn run_of<const N: usize>(table: &[Var], names: [&str; N]) -> u32 {
+    let vrs = vrs_of(table, names);
+    let mut i = 1;
+    while i < N {
+        assert!(
+            vrs[i] == vrs[0] + i as u32,
+            "variables not consecutive in the table"
+        );
+        i += 1;
+    }
+    vrs[0]
 }
 
 const fn const_str_eq(a: &str, b: &str) -> bool {

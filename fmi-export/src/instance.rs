@@ -1,16 +1,18 @@
-//! One FMU instance: the state machine, argument checks and the model, in safe Rust.
-//! The C entry points in [`crate::abi`] only turn pointers into slices and call these methods.
+//! One FMU instance: the state machine, argument checks and the model, in safe Rust, the same
+//! for FMI 2.0 and 3.0 but for the function names of its messages ([`Names`]). It must not
+//! know C pointers: the ABI files of `fmi2-export` and `fmi3-export` turn pointers into slices
+//! and call these methods.
 
 use std::path::PathBuf;
 
 use model_description::Causality;
 use serde::{Deserialize, Serialize};
 
+use crate::model::{Context, Model};
 use crate::state::{self, Mask, State};
 use crate::status::{Done, Failure, Severity};
 use crate::values::Values;
 use crate::var::{Kind, Var, VarType};
-use crate::{Context, Model};
 
 pub type Result<T> = std::result::Result<T, Failure>;
 
@@ -24,6 +26,13 @@ pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logStatusError", "Messages of status fmi2Error"),
     ("logStatusFatal", "Messages of status fmi2Fatal"),
 ];
+
+/// Indices into [`LOG_CATEGORIES`].
+pub const CAT_EVENTS: usize = 0;
+/// Also where discards go: a category of their own would change the model description.
+pub const CAT_WARNING: usize = 1;
+pub const CAT_ERROR: usize = 2;
+pub const CAT_FATAL: usize = 3;
 
 /// Everything that `fmi2GetFMUstate` captures and `fmi2Reset` restores.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -81,7 +90,8 @@ pub struct Instance<M: Model> {
     names: &'static Names,
 }
 
-/// The C functions' names in the messages of an [`Instance`], one set per FMI version.
+/// The C functions' names in the messages of an [`Instance`], one set per FMI version (each
+/// version's crate supplies its own as [`crate::Version::NAMES`]).
 #[derive(Debug)]
 pub struct Names {
     pub set_debug_logging: &'static str,
@@ -103,47 +113,6 @@ pub struct Names {
     pub set_fmu_state: &'static str,
 }
 
-impl Names {
-    pub const FMI2: Names = Names {
-        set_debug_logging: "fmi2SetDebugLogging",
-        setup_experiment: "fmi2SetupExperiment",
-        enter_initialization_mode: "fmi2EnterInitializationMode",
-        exit_initialization_mode: "fmi2ExitInitializationMode",
-        terminate: "fmi2Terminate",
-        reset: "fmi2Reset",
-        get_real: "fmi2GetReal",
-        get_integer: "fmi2GetInteger",
-        get_boolean: "fmi2GetBoolean",
-        get_string: "fmi2GetString",
-        set_real: "fmi2SetReal",
-        set_integer: "fmi2SetInteger",
-        set_boolean: "fmi2SetBoolean",
-        set_string: "fmi2SetString",
-        do_step: "fmi2DoStep",
-        get_fmu_state: "fmi2GetFMUstate",
-        set_fmu_state: "fmi2SetFMUstate",
-    };
-    pub const FMI3: Names = Names {
-        set_debug_logging: "fmi3SetDebugLogging",
-        setup_experiment: "fmi3EnterInitializationMode",
-        enter_initialization_mode: "fmi3EnterInitializationMode",
-        exit_initialization_mode: "fmi3ExitInitializationMode",
-        terminate: "fmi3Terminate",
-        reset: "fmi3Reset",
-        get_real: "fmi3GetFloat64",
-        get_integer: "fmi3GetInt32",
-        get_boolean: "fmi3GetBoolean",
-        get_string: "fmi3GetString",
-        set_real: "fmi3SetFloat64",
-        set_integer: "fmi3SetInt32",
-        set_boolean: "fmi3SetBoolean",
-        set_string: "fmi3SetString",
-        do_step: "fmi3DoStep",
-        get_fmu_state: "fmi3GetFMUState",
-        set_fmu_state: "fmi3SetFMUState",
-    };
-}
-
 /// One variable as the every-step fast paths of the Integer and Boolean calls see it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Plain {
@@ -162,12 +131,8 @@ fn time_tolerance(t: f64, h: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(name: String, resources: Option<PathBuf>, logging_on: bool) -> Instance<M> {
-        Instance::with_names(name, resources, logging_on, &Names::FMI2)
-    }
-
     /// An instance whose messages name the C functions of `names`.
-    pub fn with_names(
+    pub fn new(
         name: String,
         resources: Option<PathBuf>,
         logging_on: bool,

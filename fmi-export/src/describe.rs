@@ -1,10 +1,12 @@
-//! A model's `modelDescription.xml`, built from the same table the get/set code uses, and its
-//! GUID, a hash of everything in that table, so that a stale XML cannot instantiate a new binary.
+//! A model's FMI 2.0 model description, built from the same table the get/set code uses (the
+//! FMI 3.0 one adds `time` to it, in `fmi3-export`), and its GUID, a hash of everything in that
+//! table, so that a stale XML cannot instantiate a new binary. It must not know XML (that is
+//! `model_description`'s) nor any C interface.
 
 use model_description as md;
 
-use crate::Model;
 use crate::instance::LOG_CATEGORIES;
+use crate::model::Model;
 use crate::var::{Kind, Var};
 
 /// FNV-1a over 128 bits.
@@ -109,7 +111,8 @@ fn scalar_variable(vr: usize, v: &Var) -> md::ScalarVariable {
     }
 }
 
-pub fn model_description<M: Model>() -> Result<md::ModelDescription, String> {
+/// The model description of `M`, `generationTool` being the exporting crate with its version.
+pub fn model_description<M: Model>(generation_tool: &str) -> Result<md::ModelDescription, String> {
     let model_variables: Vec<_> = M::VARIABLES
         .iter()
         .enumerate()
@@ -129,7 +132,7 @@ pub fn model_description<M: Model>() -> Result<md::ModelDescription, String> {
         description: Some(M::DESCRIPTION.to_owned()),
         author: Some("The Schuler developers".to_owned()),
         version: Some(M::VERSION.to_owned()),
-        generation_tool: Some(format!("Schuler fmi2-export {}", env!("CARGO_PKG_VERSION"))),
+        generation_tool: Some(generation_tool.to_owned()),
         generation_date_and_time: None,
         variable_naming_convention: md::VariableNamingConvention::Structured,
         number_of_event_indicators: 0,
@@ -173,18 +176,4 @@ pub fn model_description<M: Model>() -> Result<md::ModelDescription, String> {
         )
     })?;
     Ok(description)
-}
-
-/// The XML text of `modelDescription.xml`.
-pub fn model_description_xml<M: Model>() -> Result<String, String> {
-    model_description::<M>()?
-        .to_xml()
-        .map_err(|e| e.to_string())
-}
-
-/// The text of `documentation/index.html`.
-pub fn documentation_html<M: Model>() -> Result<String, String> {
-    Ok(crate::documentation::documentation_html::<M>(
-        &model_description::<M>()?,
-    ))
 }

@@ -1,40 +1,42 @@
-//! The bodies of the C functions that FMI 2.0 and FMI 3.0 (`fmi3-export`) share: each works on
-//! the [`Instance`] behind a component and the raw arguments, and is called inside the
-//! version's own `with` (component lookup, logging, panic containment). `F` is the C
-//! function's name, for the messages.
+//! The bodies of the C functions that FMI 2.0 and FMI 3.0 share word for word: debug logging
+//! and the FMU state calls, with the boxed [`Snapshot`]s that an `fmi2FMUstate` or
+//! `fmi3FMUState` points to. Each works on the [`Instance`] behind a component and the raw
+//! arguments, and is called inside [`crate::component::with`] (component lookup, logging, panic
+//! containment). `f` is the C function's name, for the messages. It must not know the C
+//! signatures of either version.
 
-use std::ffi::{CString, c_char, c_void};
+use std::ffi::{c_char, c_void};
 
-use crate::abi::{slice, slice_mut, snapshot_ref, store_snapshot, string};
-use crate::instance::{Instance, Result};
+use crate::instance::{Instance, Result, Snapshot};
+use crate::model::Model;
+use crate::ptr::{slice, slice_mut, strings};
 use crate::status::Failure;
-use crate::{Model, Snapshot, serialize, state};
+use crate::{serialize, state};
 
-/// `n` C strings as `&str`s; NULL only for `n = 0`.
+/// Stores `snapshot` into `*state`: a new one for a NULL state, otherwise, as FMI 2.0.4 §2.1.8
+/// requires, the state given is overwritten in place.
 ///
 /// # Safety
-/// `p` NULL or valid for `n` pointers, each NULL or NUL-terminated.
-pub unsafe fn strings<'a>(
-    p: *const *const c_char,
-    n: usize,
-    f: &str,
-    what: &str,
-) -> Result<Vec<&'a str>> {
-    let mut out = Vec::with_capacity(n);
-    // SAFETY: forwarded contract.
-    for &s in unsafe { slice(p, n, f, what)? } {
-        // SAFETY: forwarded contract.
-        out.push(unsafe { string(s, f, "a string")? });
+/// `*state` NULL or a state this FMU returned for `M` and not yet freed.
+pub unsafe fn store_snapshot<M: Model>(state: &mut *mut c_void, snapshot: Snapshot<M>) {
+    if state.is_null() {
+        *state = Box::into_raw(Box::new(snapshot)) as *mut c_void;
+    } else {
+        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module, so the old
+        // snapshot is dropped and the new one written in its place.
+        unsafe { *(*state as *mut Snapshot<M>) = snapshot };
     }
-    Ok(out)
 }
 
-/// The C copies of `fmi*GetString`'s values, kept by the component until its next call.
-pub fn c_strings(values: Vec<&str>) -> Vec<CString> {
-    values
-        .into_iter()
-        .map(|s| CString::new(s.replace('\0', " ")).expect("NULs replaced"))
-        .collect()
+/// # Safety
+/// `state` NULL or a state this FMU returned for `M` and not yet freed.
+pub unsafe fn snapshot_ref<'a, M: Model>(state: *mut c_void, f: &str) -> Result<&'a Snapshot<M>> {
+    if state.is_null() {
+        Err(Failure::error(format!("{f}: FMUstate is NULL")))
+    } else {
+        // SAFETY: by contract a live `Box<Snapshot<M>>` made by this module.
+        Ok(unsafe { &*(state as *const Snapshot<M>) })
+    }
 }
 
 /// # Safety
