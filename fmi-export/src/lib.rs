@@ -43,4 +43,4 @@ pub use model_description::{Causality, Initial, Variability};
 pub use serialize::{deserialize, serialize};
 pub use status::{Done, Failure, Severity};
 pub use values::Values;
-pub use var::{Kind, Var, VarType, run_of, vr_of, vrs_of};
+pub use var::{Group, Kind, Var, VarType, concat_tables, run_of, table_len, vr_of, vrs_of};

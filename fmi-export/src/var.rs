@@ -211,6 +211,57 @@ impl Var {
     }
 }
 
+/// A group of a variable table written in parts: single variables, or triads laid out row by
+/// row.
+pub enum Group {
+    Singles(&'static [Var]),
+    Triads(&'static [[Var; 3]]),
+}
+
+impl Group {
+    const fn len(&self) -> usize {
+        match self {
+            Group::Singles(s) => s.len(),
+            Group::Triads(t) => 3 * t.len(),
+        }
+    }
+
+    const fn get(&self, i: usize) -> Var {
+        match self {
+            Group::Singles(s) => s[i],
+            Group::Triads(t) => t[i / 3][i % 3],
+        }
+    }
+}
+
+/// The number of variables in `groups`: the length of their [`concat_tables`].
+pub const fn table_len(groups: &[Group]) -> usize {
+    let (mut n, mut g) = (0, 0);
+    while g < groups.len() {
+        n += groups[g].len();
+        g += 1;
+    }
+    n
+}
+
+/// Lays the groups out one after another, in value-reference order; `N` is their
+/// [`table_len`].
+pub const fn concat_tables<const N: usize>(groups: &[Group]) -> [Var; N] {
+    let mut out = [Var::output(""); N];
+    let (mut n, mut g) = (0, 0);
+    while g < groups.len() {
+        let mut i = 0;
+        while i < groups[g].len() {
+            out[n] = groups[g].get(i);
+            n += 1;
+            i += 1;
+        }
+        g += 1;
+    }
+    assert!(n == N, "N is not the table_len of the groups");
+    out
+}
+
 /// Finds a variable's value reference by name; for models reading their own table. In a
 /// `const` a name not in the table is a compile error.
 pub const fn vr_of(table: &[Var], name: &str) -> u32 {

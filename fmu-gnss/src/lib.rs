@@ -17,7 +17,7 @@
 //!
 //! It knows the truth only through its inputs and must not know the INS or the master.
 
-use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var, vr_of};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var, vr_of, vrs_of};
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
@@ -123,33 +123,25 @@ const VARIABLES: &[Var] = &[
     Var::output_int("fix_count").describe("Number of fixes so far: a new fix increments it"),
 ];
 
-const fn vr(name: &str) -> u32 {
-    vr_of(VARIABLES, name)
-}
-
-const fn triad(x: &str, y: &str, z: &str) -> [u32; 3] {
-    [vr(x), vr(y), vr(z)]
-}
-
-const LLH_TRUE: [u32; 3] = triad("lat_true", "lon_true", "alt_true");
-const V_TRUE: [u32; 3] = triad("v_north_true", "v_east_true", "v_down_true");
-const EULER_TRUE: [u32; 3] = triad("roll_true", "pitch_true", "yaw_true");
-const W_TRUE: [u32; 3] = triad("w_x_true", "w_y_true", "w_z_true");
-const RATE: u32 = vr("rate");
-const SIGMA_H: u32 = vr("sigma_horizontal");
-const SIGMA_V: u32 = vr("sigma_vertical");
-const SIGMA_VEL: u32 = vr("sigma_velocity");
-const GM_SIGMA: u32 = vr("gm_sigma");
-const GM_TAU: u32 = vr("gm_tau");
-const LEVER_ARM: [u32; 3] = triad("lever_arm_x", "lever_arm_y", "lever_arm_z");
-const OUTAGE_START: u32 = vr("outage_start");
-const OUTAGE_DURATION: u32 = vr("outage_duration");
-const OUTAGES: u32 = vr("outages");
-const SEED: u32 = vr("seed");
-const FIX_LLH: [u32; 3] = triad("lat", "lon", "alt");
-const FIX_V: [u32; 3] = triad("v_north", "v_east", "v_down");
-const VALID: u32 = vr("valid");
-const FIX_COUNT: u32 = vr("fix_count");
+const LLH_TRUE: [u32; 3] = vrs_of(VARIABLES, ["lat_true", "lon_true", "alt_true"]);
+const V_TRUE: [u32; 3] = vrs_of(VARIABLES, ["v_north_true", "v_east_true", "v_down_true"]);
+const EULER_TRUE: [u32; 3] = vrs_of(VARIABLES, ["roll_true", "pitch_true", "yaw_true"]);
+const W_TRUE: [u32; 3] = vrs_of(VARIABLES, ["w_x_true", "w_y_true", "w_z_true"]);
+const RATE: u32 = vr_of(VARIABLES, "rate");
+const SIGMA_H: u32 = vr_of(VARIABLES, "sigma_horizontal");
+const SIGMA_V: u32 = vr_of(VARIABLES, "sigma_vertical");
+const SIGMA_VEL: u32 = vr_of(VARIABLES, "sigma_velocity");
+const GM_SIGMA: u32 = vr_of(VARIABLES, "gm_sigma");
+const GM_TAU: u32 = vr_of(VARIABLES, "gm_tau");
+const LEVER_ARM: [u32; 3] = vrs_of(VARIABLES, ["lever_arm_x", "lever_arm_y", "lever_arm_z"]);
+const OUTAGE_START: u32 = vr_of(VARIABLES, "outage_start");
+const OUTAGE_DURATION: u32 = vr_of(VARIABLES, "outage_duration");
+const OUTAGES: u32 = vr_of(VARIABLES, "outages");
+const SEED: u32 = vr_of(VARIABLES, "seed");
+const FIX_LLH: [u32; 3] = vrs_of(VARIABLES, ["lat", "lon", "alt"]);
+const FIX_V: [u32; 3] = vrs_of(VARIABLES, ["v_north", "v_east", "v_down"]);
+const VALID: u32 = vr_of(VARIABLES, "valid");
+const FIX_COUNT: u32 = vr_of(VARIABLES, "fix_count");
 
 /// Mixed into the seed, so that a GNSS and an INS given the same seed (as a batch does) draw
 /// unrelated streams.

@@ -6,7 +6,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use fmi_export::{Var, vr_of};
+use fmi_export::{Group, Var, concat_tables, table_len, vr_of, vrs_of};
 
 macro_rules! triad_params {
     ($p:literal, $unit:literal, $display:literal, $what:literal) => {
@@ -556,12 +556,6 @@ const AIDING: &[Var] = &[
         .describe("Predicted covariance of the east and down position errors (the filter's when aided)"),
 ];
 
-/// A group of the table: single variables, or triads laid out row by row.
-enum Group {
-    Singles(&'static [Var]),
-    Triads(&'static [[Var; 3]]),
-}
-
 /// The groups in value-reference order.
 const GROUPS: [Group; 9] = [
     Group::Singles(INPUTS),
@@ -575,92 +569,44 @@ const GROUPS: [Group; 9] = [
     Group::Singles(AIDING),
 ];
 
-impl Group {
-    const fn len(&self) -> usize {
-        match self {
-            Group::Singles(s) => s.len(),
-            Group::Triads(t) => 3 * t.len(),
-        }
-    }
+const TABLE_LEN: usize = table_len(&GROUPS);
 
-    const fn get(&self, i: usize) -> Var {
-        match self {
-            Group::Singles(s) => s[i],
-            Group::Triads(t) => t[i / 3][i % 3],
-        }
-    }
-}
-
-const fn table_len() -> usize {
-    let (mut n, mut g) = (0, 0);
-    while g < GROUPS.len() {
-        n += GROUPS[g].len();
-        g += 1;
-    }
-    n
-}
-
-const TABLE_LEN: usize = table_len();
-
-/// Lays the groups out one after another.
-const fn concat_tables() -> [Var; TABLE_LEN] {
-    let mut out = [INPUTS[0]; TABLE_LEN];
-    let (mut n, mut g) = (0, 0);
-    while g < GROUPS.len() {
-        let mut i = 0;
-        while i < GROUPS[g].len() {
-            out[n] = GROUPS[g].get(i);
-            n += 1;
-            i += 1;
-        }
-        g += 1;
-    }
-    out
-}
-
-const ALL: [Var; TABLE_LEN] = concat_tables();
+const ALL: [Var; TABLE_LEN] = concat_tables(&GROUPS);
 static TABLE: [Var; TABLE_LEN] = ALL;
 pub const VARIABLES: &[Var] = &TABLE;
 
-const fn vr(name: &str) -> u32 {
-    vr_of(&ALL, name)
-}
-
-const fn triad(x: &str, y: &str, z: &str) -> [u32; 3] {
-    [vr(x), vr(y), vr(z)]
-}
-
 // --- inputs
-pub const DTHETA: [u32; 3] = triad("dtheta_x", "dtheta_y", "dtheta_z");
-pub const DVEL: [u32; 3] = triad("dvel_x", "dvel_y", "dvel_z");
-pub const F_IN: [u32; 3] = triad("f_x", "f_y", "f_z");
-pub const W_IN: [u32; 3] = triad("w_x", "w_y", "w_z");
-pub const ALT_REF: u32 = vr("alt_ref");
+pub const DTHETA: [u32; 3] = vrs_of(&ALL, ["dtheta_x", "dtheta_y", "dtheta_z"]);
+pub const DVEL: [u32; 3] = vrs_of(&ALL, ["dvel_x", "dvel_y", "dvel_z"]);
+pub const F_IN: [u32; 3] = vrs_of(&ALL, ["f_x", "f_y", "f_z"]);
+pub const W_IN: [u32; 3] = vrs_of(&ALL, ["w_x", "w_y", "w_z"]);
+pub const ALT_REF: u32 = vr_of(&ALL, "alt_ref");
 
 // --- settings
-pub const IMU_GRADE: u32 = vr("imu_grade");
-pub const SEED: u32 = vr("seed");
-pub const IMU_INPUT: u32 = vr("imu_input");
-pub const ALTITUDE_AIDING: u32 = vr("altitude_aiding");
-pub const GRAVITY_MODEL: u32 = vr("gravity_model");
-pub const PREDICT_ERRORS: u32 = vr("predict_errors");
-pub const CONING_CORRECTION: u32 = vr("coning_correction");
-pub const COVARIANCE_INTERVAL: u32 = vr("covariance_interval");
+pub const IMU_GRADE: u32 = vr_of(&ALL, "imu_grade");
+pub const SEED: u32 = vr_of(&ALL, "seed");
+pub const IMU_INPUT: u32 = vr_of(&ALL, "imu_input");
+pub const ALTITUDE_AIDING: u32 = vr_of(&ALL, "altitude_aiding");
+pub const GRAVITY_MODEL: u32 = vr_of(&ALL, "gravity_model");
+pub const PREDICT_ERRORS: u32 = vr_of(&ALL, "predict_errors");
+pub const CONING_CORRECTION: u32 = vr_of(&ALL, "coning_correction");
+pub const COVARIANCE_INTERVAL: u32 = vr_of(&ALL, "covariance_interval");
 
 // --- initial state
-pub const LAT0: u32 = vr("lat0");
-pub const LON0: u32 = vr("lon0");
-pub const ALT0: u32 = vr("alt0");
-pub const V0: [u32; 3] = triad("v_north0", "v_east0", "v_down0");
-pub const EULER0: [u32; 3] = triad("roll0", "pitch0", "yaw0");
+pub const LAT0: u32 = vr_of(&ALL, "lat0");
+pub const LON0: u32 = vr_of(&ALL, "lon0");
+pub const ALT0: u32 = vr_of(&ALL, "alt0");
+pub const V0: [u32; 3] = vrs_of(&ALL, ["v_north0", "v_east0", "v_down0"]);
+pub const EULER0: [u32; 3] = vrs_of(&ALL, ["roll0", "pitch0", "yaw0"]);
 
 // --- initial errors: fixed, and the custom grade's 1σ
-pub const POS_ERR: [u32; 3] = triad("pos_err_n", "pos_err_e", "pos_err_d");
-pub const VEL_ERR: [u32; 3] = triad("vel_err_n", "vel_err_e", "vel_err_d");
-pub const ATT_ERR: [u32; 3] = triad("att_err_roll", "att_err_pitch", "att_err_yaw");
-pub const POS_SIGMA: [u32; 3] = triad("pos_sigma_n", "pos_sigma_e", "pos_sigma_d");
-pub const VEL_SIGMA: [u32; 3] = triad("vel_sigma_n", "vel_sigma_e", "vel_sigma_d");
-pub const ATT_SIGMA: [u32; 3] = triad("att_sigma_roll", "att_sigma_pitch", "att_sigma_yaw");
+pub const POS_ERR: [u32; 3] = vrs_of(&ALL, ["pos_err_n", "pos_err_e", "pos_err_d"]);
+pub const VEL_ERR: [u32; 3] = vrs_of(&ALL, ["vel_err_n", "vel_err_e", "vel_err_d"]);
+pub const ATT_ERR: [u32; 3] = vrs_of(&ALL, ["att_err_roll", "att_err_pitch", "att_err_yaw"]);
+pub const POS_SIGMA: [u32; 3] = vrs_of(&ALL, ["pos_sigma_n", "pos_sigma_e", "pos_sigma_d"]);
+pub const VEL_SIGMA: [u32; 3] = vrs_of(&ALL, ["vel_sigma_n", "vel_sigma_e", "vel_sigma_d"]);
+pub const ATT_SIGMA: [u32; 3] =
+    vrs_of(&ALL, ["att_sigma_roll", "att_sigma_pitch", "att_sigma_yaw"]);
 
 /// The fixed errors of one sensor triad; `misalignment` in the order xy, xz, yx, yz, zx, zy.
 pub struct TriadErrorVrs {
@@ -670,29 +616,35 @@ pub struct TriadErrorVrs {
 }
 
 pub const ACCEL_ERRORS: TriadErrorVrs = TriadErrorVrs {
-    bias: triad("accel_bias_x", "accel_bias_y", "accel_bias_z"),
-    scale: triad("accel_scale_x", "accel_scale_y", "accel_scale_z"),
-    misalignment: [
-        vr("accel_misalign_xy"),
-        vr("accel_misalign_xz"),
-        vr("accel_misalign_yx"),
-        vr("accel_misalign_yz"),
-        vr("accel_misalign_zx"),
-        vr("accel_misalign_zy"),
-    ],
+    bias: vrs_of(&ALL, ["accel_bias_x", "accel_bias_y", "accel_bias_z"]),
+    scale: vrs_of(&ALL, ["accel_scale_x", "accel_scale_y", "accel_scale_z"]),
+    misalignment: vrs_of(
+        &ALL,
+        [
+            "accel_misalign_xy",
+            "accel_misalign_xz",
+            "accel_misalign_yx",
+            "accel_misalign_yz",
+            "accel_misalign_zx",
+            "accel_misalign_zy",
+        ],
+    ),
 };
 
 pub const GYRO_ERRORS: TriadErrorVrs = TriadErrorVrs {
-    bias: triad("gyro_bias_x", "gyro_bias_y", "gyro_bias_z"),
-    scale: triad("gyro_scale_x", "gyro_scale_y", "gyro_scale_z"),
-    misalignment: [
-        vr("gyro_misalign_xy"),
-        vr("gyro_misalign_xz"),
-        vr("gyro_misalign_yx"),
-        vr("gyro_misalign_yz"),
-        vr("gyro_misalign_zx"),
-        vr("gyro_misalign_zy"),
-    ],
+    bias: vrs_of(&ALL, ["gyro_bias_x", "gyro_bias_y", "gyro_bias_z"]),
+    scale: vrs_of(&ALL, ["gyro_scale_x", "gyro_scale_y", "gyro_scale_z"]),
+    misalignment: vrs_of(
+        &ALL,
+        [
+            "gyro_misalign_xy",
+            "gyro_misalign_xz",
+            "gyro_misalign_yx",
+            "gyro_misalign_yz",
+            "gyro_misalign_zx",
+            "gyro_misalign_zy",
+        ],
+    ),
 };
 
 /// The custom grade's statistics of one sensor triad (the fields of `imu::TriadSpec`).
@@ -707,97 +659,118 @@ pub struct TriadSpecVrs {
 }
 
 pub const ACCEL_SPEC: TriadSpecVrs = TriadSpecVrs {
-    bias: vr("accel_bias_sigma"),
-    scale: vr("accel_scale_sigma"),
-    misalignment: vr("accel_misalign_sigma"),
-    instability: vr("accel_instability"),
-    tau: vr("accel_tau"),
-    random_walk: vr("vrw"),
+    bias: vr_of(&ALL, "accel_bias_sigma"),
+    scale: vr_of(&ALL, "accel_scale_sigma"),
+    misalignment: vr_of(&ALL, "accel_misalign_sigma"),
+    instability: vr_of(&ALL, "accel_instability"),
+    tau: vr_of(&ALL, "accel_tau"),
+    random_walk: vr_of(&ALL, "vrw"),
 };
 
 pub const GYRO_SPEC: TriadSpecVrs = TriadSpecVrs {
-    bias: vr("gyro_bias_sigma"),
-    scale: vr("gyro_scale_sigma"),
-    misalignment: vr("gyro_misalign_sigma"),
-    instability: vr("gyro_instability"),
-    tau: vr("gyro_tau"),
-    random_walk: vr("arw"),
+    bias: vr_of(&ALL, "gyro_bias_sigma"),
+    scale: vr_of(&ALL, "gyro_scale_sigma"),
+    misalignment: vr_of(&ALL, "gyro_misalign_sigma"),
+    instability: vr_of(&ALL, "gyro_instability"),
+    tau: vr_of(&ALL, "gyro_tau"),
+    random_walk: vr_of(&ALL, "arw"),
 };
 
 /// The custom grade's error parameters (its statistics and the initial-error σ), by name;
 /// with every one of them 0 the grade would be `ideal`.
 pub const CUSTOM_ERRORS: &[(&str, u32)] = &[
-    ("accel_bias_sigma", vr("accel_bias_sigma")),
-    ("accel_scale_sigma", vr("accel_scale_sigma")),
-    ("accel_misalign_sigma", vr("accel_misalign_sigma")),
-    ("accel_instability", vr("accel_instability")),
-    ("vrw", vr("vrw")),
-    ("gyro_bias_sigma", vr("gyro_bias_sigma")),
-    ("gyro_scale_sigma", vr("gyro_scale_sigma")),
-    ("gyro_misalign_sigma", vr("gyro_misalign_sigma")),
-    ("gyro_instability", vr("gyro_instability")),
-    ("arw", vr("arw")),
-    ("pos_sigma_n", vr("pos_sigma_n")),
-    ("pos_sigma_e", vr("pos_sigma_e")),
-    ("pos_sigma_d", vr("pos_sigma_d")),
-    ("vel_sigma_n", vr("vel_sigma_n")),
-    ("vel_sigma_e", vr("vel_sigma_e")),
-    ("vel_sigma_d", vr("vel_sigma_d")),
-    ("att_sigma_roll", vr("att_sigma_roll")),
-    ("att_sigma_pitch", vr("att_sigma_pitch")),
-    ("att_sigma_yaw", vr("att_sigma_yaw")),
+    ("accel_bias_sigma", vr_of(&ALL, "accel_bias_sigma")),
+    ("accel_scale_sigma", vr_of(&ALL, "accel_scale_sigma")),
+    ("accel_misalign_sigma", vr_of(&ALL, "accel_misalign_sigma")),
+    ("accel_instability", vr_of(&ALL, "accel_instability")),
+    ("vrw", vr_of(&ALL, "vrw")),
+    ("gyro_bias_sigma", vr_of(&ALL, "gyro_bias_sigma")),
+    ("gyro_scale_sigma", vr_of(&ALL, "gyro_scale_sigma")),
+    ("gyro_misalign_sigma", vr_of(&ALL, "gyro_misalign_sigma")),
+    ("gyro_instability", vr_of(&ALL, "gyro_instability")),
+    ("arw", vr_of(&ALL, "arw")),
+    ("pos_sigma_n", vr_of(&ALL, "pos_sigma_n")),
+    ("pos_sigma_e", vr_of(&ALL, "pos_sigma_e")),
+    ("pos_sigma_d", vr_of(&ALL, "pos_sigma_d")),
+    ("vel_sigma_n", vr_of(&ALL, "vel_sigma_n")),
+    ("vel_sigma_e", vr_of(&ALL, "vel_sigma_e")),
+    ("vel_sigma_d", vr_of(&ALL, "vel_sigma_d")),
+    ("att_sigma_roll", vr_of(&ALL, "att_sigma_roll")),
+    ("att_sigma_pitch", vr_of(&ALL, "att_sigma_pitch")),
+    ("att_sigma_yaw", vr_of(&ALL, "att_sigma_yaw")),
 ];
 
 // --- baro
-pub const BARO_BIAS: u32 = vr("baro_bias");
-pub const BARO_NOISE: u32 = vr("baro_noise");
-pub const BARO_TIME_CONSTANT: u32 = vr("baro_time_constant");
+pub const BARO_BIAS: u32 = vr_of(&ALL, "baro_bias");
+pub const BARO_NOISE: u32 = vr_of(&ALL, "baro_noise");
+pub const BARO_TIME_CONSTANT: u32 = vr_of(&ALL, "baro_time_constant");
 
 // --- outputs
-pub const LAT: u32 = vr("lat");
-pub const LON: u32 = vr("lon");
-pub const ALT: u32 = vr("alt");
-pub const V_NED: [u32; 3] = triad("v_north", "v_east", "v_down");
-pub const EULER: [u32; 3] = triad("roll", "pitch", "yaw");
-pub const F_MEAS: [u32; 3] = triad("f_meas_x", "f_meas_y", "f_meas_z");
-pub const W_MEAS: [u32; 3] = triad("w_meas_x", "w_meas_y", "w_meas_z");
-pub const SIGMA: [u32; 3] = triad("sigma_north", "sigma_east", "sigma_down");
+pub const LAT: u32 = vr_of(&ALL, "lat");
+pub const LON: u32 = vr_of(&ALL, "lon");
+pub const ALT: u32 = vr_of(&ALL, "alt");
+pub const V_NED: [u32; 3] = vrs_of(&ALL, ["v_north", "v_east", "v_down"]);
+pub const EULER: [u32; 3] = vrs_of(&ALL, ["roll", "pitch", "yaw"]);
+pub const F_MEAS: [u32; 3] = vrs_of(&ALL, ["f_meas_x", "f_meas_y", "f_meas_z"]);
+pub const W_MEAS: [u32; 3] = vrs_of(&ALL, ["w_meas_x", "w_meas_y", "w_meas_z"]);
+pub const SIGMA: [u32; 3] = vrs_of(&ALL, ["sigma_north", "sigma_east", "sigma_down"]);
 
 // --- GNSS aiding
-pub const GNSS_AIDING: u32 = vr("gnss_aiding");
-pub const GNSS_SIGMA_HORIZONTAL: u32 = vr("gnss_sigma_horizontal");
-pub const GNSS_SIGMA_VERTICAL: u32 = vr("gnss_sigma_vertical");
-pub const GNSS_SIGMA_VELOCITY: u32 = vr("gnss_sigma_velocity");
-pub const GNSS_LEVER_ARM: [u32; 3] =
-    triad("gnss_lever_arm_x", "gnss_lever_arm_y", "gnss_lever_arm_z");
-pub const GNSS_LLH: [u32; 3] = triad("gnss_lat", "gnss_lon", "gnss_alt");
-pub const GNSS_V: [u32; 3] = triad("gnss_v_north", "gnss_v_east", "gnss_v_down");
-pub const GNSS_FIX_COUNT: u32 = vr("gnss_fix_count");
-pub const SIGMA_V: [u32; 3] = triad("sigma_v_north", "sigma_v_east", "sigma_v_down");
-pub const SIGMA_ATT: [u32; 3] = triad("sigma_att_north", "sigma_att_east", "sigma_att_down");
-pub const ACCEL_BIAS_EST: [u32; 3] =
-    triad("accel_bias_est_x", "accel_bias_est_y", "accel_bias_est_z");
-pub const GYRO_BIAS_EST: [u32; 3] = triad("gyro_bias_est_x", "gyro_bias_est_y", "gyro_bias_est_z");
-pub const ACCEL_BIAS_TRUE: [u32; 3] = triad(
-    "accel_bias_true_x",
-    "accel_bias_true_y",
-    "accel_bias_true_z",
+pub const GNSS_AIDING: u32 = vr_of(&ALL, "gnss_aiding");
+pub const GNSS_SIGMA_HORIZONTAL: u32 = vr_of(&ALL, "gnss_sigma_horizontal");
+pub const GNSS_SIGMA_VERTICAL: u32 = vr_of(&ALL, "gnss_sigma_vertical");
+pub const GNSS_SIGMA_VELOCITY: u32 = vr_of(&ALL, "gnss_sigma_velocity");
+pub const GNSS_LEVER_ARM: [u32; 3] = vrs_of(
+    &ALL,
+    ["gnss_lever_arm_x", "gnss_lever_arm_y", "gnss_lever_arm_z"],
 );
-pub const GYRO_BIAS_TRUE: [u32; 3] =
-    triad("gyro_bias_true_x", "gyro_bias_true_y", "gyro_bias_true_z");
-pub const SIGMA_ACCEL_BIAS: [u32; 3] = triad(
-    "sigma_accel_bias_x",
-    "sigma_accel_bias_y",
-    "sigma_accel_bias_z",
+pub const GNSS_LLH: [u32; 3] = vrs_of(&ALL, ["gnss_lat", "gnss_lon", "gnss_alt"]);
+pub const GNSS_V: [u32; 3] = vrs_of(&ALL, ["gnss_v_north", "gnss_v_east", "gnss_v_down"]);
+pub const GNSS_FIX_COUNT: u32 = vr_of(&ALL, "gnss_fix_count");
+pub const SIGMA_V: [u32; 3] = vrs_of(&ALL, ["sigma_v_north", "sigma_v_east", "sigma_v_down"]);
+pub const SIGMA_ATT: [u32; 3] = vrs_of(
+    &ALL,
+    ["sigma_att_north", "sigma_att_east", "sigma_att_down"],
 );
-pub const SIGMA_GYRO_BIAS: [u32; 3] = triad(
-    "sigma_gyro_bias_x",
-    "sigma_gyro_bias_y",
-    "sigma_gyro_bias_z",
+pub const ACCEL_BIAS_EST: [u32; 3] = vrs_of(
+    &ALL,
+    ["accel_bias_est_x", "accel_bias_est_y", "accel_bias_est_z"],
 );
-pub const NIS: u32 = vr("nis");
-pub const COV_POS: [u32; 3] = triad("cov_pos_ne", "cov_pos_nd", "cov_pos_ed");
-pub const TRUTH_LLH: [u32; 3] = triad("truth_lat", "truth_lon", "truth_alt");
-pub const TRUTH_V: [u32; 3] = triad("truth_v_north", "truth_v_east", "truth_v_down");
-pub const TRUTH_EULER: [u32; 3] = triad("truth_roll", "truth_pitch", "truth_yaw");
-pub const NEES: u32 = vr("nees");
+pub const GYRO_BIAS_EST: [u32; 3] = vrs_of(
+    &ALL,
+    ["gyro_bias_est_x", "gyro_bias_est_y", "gyro_bias_est_z"],
+);
+pub const ACCEL_BIAS_TRUE: [u32; 3] = vrs_of(
+    &ALL,
+    [
+        "accel_bias_true_x",
+        "accel_bias_true_y",
+        "accel_bias_true_z",
+    ],
+);
+pub const GYRO_BIAS_TRUE: [u32; 3] = vrs_of(
+    &ALL,
+    ["gyro_bias_true_x", "gyro_bias_true_y", "gyro_bias_true_z"],
+);
+pub const SIGMA_ACCEL_BIAS: [u32; 3] = vrs_of(
+    &ALL,
+    [
+        "sigma_accel_bias_x",
+        "sigma_accel_bias_y",
+        "sigma_accel_bias_z",
+    ],
+);
+pub const SIGMA_GYRO_BIAS: [u32; 3] = vrs_of(
+    &ALL,
+    [
+        "sigma_gyro_bias_x",
+        "sigma_gyro_bias_y",
+        "sigma_gyro_bias_z",
+    ],
+);
+pub const NIS: u32 = vr_of(&ALL, "nis");
+pub const COV_POS: [u32; 3] = vrs_of(&ALL, ["cov_pos_ne", "cov_pos_nd", "cov_pos_ed"]);
+pub const TRUTH_LLH: [u32; 3] = vrs_of(&ALL, ["truth_lat", "truth_lon", "truth_alt"]);
+pub const TRUTH_V: [u32; 3] = vrs_of(&ALL, ["truth_v_north", "truth_v_east", "truth_v_down"]);
+pub const TRUTH_EULER: [u32; 3] = vrs_of(&ALL, ["truth_roll", "truth_pitch", "truth_yaw"]);
+pub const NEES: u32 = vr_of(&ALL, "nees");

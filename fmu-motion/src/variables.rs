@@ -4,7 +4,7 @@
 //! The table's order is the value references' order and is part of the FMU's interface (its
 //! GUID hashes it): new variables go at the end.
 
-use fmi_export::{Var, vr_of};
+use fmi_export::{Group, Var, concat_tables, run_of, table_len, vr_of, vrs_of};
 
 use crate::platform::{BASE_ANGLES_DEG, PLATFORM_ANGLES_DEG};
 use crate::washout::G0;
@@ -141,138 +141,125 @@ const COMPUTER: &[Var] = &[
     Var::param("frame_rate", 50.0).unit("1/s").range(0.0, 1e4).describe("Frame rate of the motion computer in Hz: the washout, the platform and the pilots advance on frames every 1/frame_rate s from the start, inputs taken at each frame, outputs held between (the host's frame rate, as simulator motion-drive software runs; 0: on every communication step). A communication step must end on each frame or span whole frames; one spanning several advances them as one, from the inputs at its end (docs/motion.md)"),
 ];
 
-const GROUPS: [&[Var]; 9] = [
-    INPUTS,
-    WASHOUT,
-    RADII,
-    &BASE_ANGLES,
-    &PLATFORM_ANGLES,
-    LIMITS,
-    VESTIBULAR,
-    OUTPUTS,
-    COMPUTER,
+const GROUPS: [Group; 9] = [
+    Group::Singles(INPUTS),
+    Group::Singles(WASHOUT),
+    Group::Singles(RADII),
+    Group::Singles(&BASE_ANGLES),
+    Group::Singles(&PLATFORM_ANGLES),
+    Group::Singles(LIMITS),
+    Group::Singles(VESTIBULAR),
+    Group::Singles(OUTPUTS),
+    Group::Singles(COMPUTER),
 ];
 
-const TABLE_LEN: usize = {
-    let (mut n, mut g) = (0, 0);
-    while g < GROUPS.len() {
-        n += GROUPS[g].len();
-        g += 1;
-    }
-    n
-};
+const TABLE_LEN: usize = table_len(&GROUPS);
 
-const ALL: [Var; TABLE_LEN] = {
-    let mut out = [INPUTS[0]; TABLE_LEN];
-    let (mut n, mut g) = (0, 0);
-    while g < GROUPS.len() {
-        let mut i = 0;
-        while i < GROUPS[g].len() {
-            out[n] = GROUPS[g][i];
-            n += 1;
-            i += 1;
-        }
-        g += 1;
-    }
-    out
-};
+const ALL: [Var; TABLE_LEN] = concat_tables(&GROUPS);
 static TABLE: [Var; TABLE_LEN] = ALL;
 pub const VARIABLES: &[Var] = &TABLE;
-
-const fn vr(name: &str) -> u32 {
-    vr_of(&ALL, name)
-}
-
-const fn triad(x: &str, y: &str, z: &str) -> [u32; 3] {
-    [vr(x), vr(y), vr(z)]
-}
 
 /// Six value references `<prefix>1…6`.
 macro_rules! six {
     ($p:literal) => {
-        [
-            vr(concat!($p, "1")),
-            vr(concat!($p, "2")),
-            vr(concat!($p, "3")),
-            vr(concat!($p, "4")),
-            vr(concat!($p, "5")),
-            vr(concat!($p, "6")),
-        ]
+        vrs_of(
+            &ALL,
+            [
+                concat!($p, "1"),
+                concat!($p, "2"),
+                concat!($p, "3"),
+                concat!($p, "4"),
+                concat!($p, "5"),
+                concat!($p, "6"),
+            ],
+        )
     };
 }
 
 // --- inputs
-pub const F_IN: [u32; 3] = triad("f_x", "f_y", "f_z");
-pub const W_IN: [u32; 3] = triad("w_x", "w_y", "w_z");
-pub const AIRCRAFT_EULER: [u32; 3] = triad("aircraft_roll", "aircraft_pitch", "aircraft_yaw");
+pub const F_IN: [u32; 3] = vrs_of(&ALL, ["f_x", "f_y", "f_z"]);
+pub const W_IN: [u32; 3] = vrs_of(&ALL, ["w_x", "w_y", "w_z"]);
+pub const AIRCRAFT_EULER: [u32; 3] =
+    vrs_of(&ALL, ["aircraft_roll", "aircraft_pitch", "aircraft_yaw"]);
 /// The first of the nine inputs, which follow each other in the table in this order (checked
-/// here): `f`, `w`, the aircraft's attitude.
-pub const FIRST_INPUT: u32 = F_IN[0];
-const _: () = {
-    let all = [F_IN, W_IN, AIRCRAFT_EULER];
-    let mut k = 0;
-    while k < 9 {
-        assert!(all[k / 3][k % 3] == FIRST_INPUT + k as u32);
-        k += 1;
-    }
-};
+/// by [`run_of`]): `f`, `w`, the aircraft's attitude.
+pub const FIRST_INPUT: u32 = run_of(
+    &ALL,
+    [
+        "f_x",
+        "f_y",
+        "f_z",
+        "w_x",
+        "w_y",
+        "w_z",
+        "aircraft_roll",
+        "aircraft_pitch",
+        "aircraft_yaw",
+    ],
+);
 
 // --- washout
-pub const SCALE_TRANS: u32 = vr("scale_trans");
-pub const SCALE_ROT: u32 = vr("scale_rot");
-pub const LIMIT_TRANS: u32 = vr("limit_trans");
-pub const LIMIT_ROT: u32 = vr("limit_rot");
-pub const HP_TRANS_WN: u32 = vr("hp_trans_wn");
-pub const HP_TRANS_ZETA: u32 = vr("hp_trans_zeta");
-pub const HP_TRANS_WB: u32 = vr("hp_trans_wb");
-pub const LP_TILT_WN: u32 = vr("lp_tilt_wn");
-pub const LP_TILT_ZETA: u32 = vr("lp_tilt_zeta");
-pub const TILT_RATE_LIMIT: u32 = vr("tilt_rate_limit");
-pub const HP_ROT_WN: u32 = vr("hp_rot_wn");
-pub const HP_ROT_ZETA: u32 = vr("hp_rot_zeta");
+pub const SCALE_TRANS: u32 = vr_of(&ALL, "scale_trans");
+pub const SCALE_ROT: u32 = vr_of(&ALL, "scale_rot");
+pub const LIMIT_TRANS: u32 = vr_of(&ALL, "limit_trans");
+pub const LIMIT_ROT: u32 = vr_of(&ALL, "limit_rot");
+pub const HP_TRANS_WN: u32 = vr_of(&ALL, "hp_trans_wn");
+pub const HP_TRANS_ZETA: u32 = vr_of(&ALL, "hp_trans_zeta");
+pub const HP_TRANS_WB: u32 = vr_of(&ALL, "hp_trans_wb");
+pub const LP_TILT_WN: u32 = vr_of(&ALL, "lp_tilt_wn");
+pub const LP_TILT_ZETA: u32 = vr_of(&ALL, "lp_tilt_zeta");
+pub const TILT_RATE_LIMIT: u32 = vr_of(&ALL, "tilt_rate_limit");
+pub const HP_ROT_WN: u32 = vr_of(&ALL, "hp_rot_wn");
+pub const HP_ROT_ZETA: u32 = vr_of(&ALL, "hp_rot_zeta");
 
 // --- platform
-pub const BASE_RADIUS: u32 = vr("base_radius");
-pub const PLATFORM_RADIUS: u32 = vr("platform_radius");
+pub const BASE_RADIUS: u32 = vr_of(&ALL, "base_radius");
+pub const PLATFORM_RADIUS: u32 = vr_of(&ALL, "platform_radius");
 pub const BASE_ANGLE: [u32; 6] = six!("base_angle_");
 pub const PLATFORM_ANGLE: [u32; 6] = six!("platform_angle_");
-pub const NEUTRAL_HEIGHT: u32 = vr("neutral_height");
-pub const LEG_MIN: u32 = vr("leg_min");
-pub const LEG_MAX: u32 = vr("leg_max");
-pub const TILT_LIMIT: u32 = vr("tilt_limit");
+pub const NEUTRAL_HEIGHT: u32 = vr_of(&ALL, "neutral_height");
+pub const LEG_MIN: u32 = vr_of(&ALL, "leg_min");
+pub const LEG_MAX: u32 = vr_of(&ALL, "leg_max");
+pub const TILT_LIMIT: u32 = vr_of(&ALL, "tilt_limit");
 
 // --- vestibular
-pub const CANAL_TAU: u32 = vr("canal_tau");
-pub const ADAPTATION_TAU: u32 = vr("adaptation_tau");
-pub const CANAL_THRESHOLD: u32 = vr("canal_threshold");
-pub const TILT_TAU: u32 = vr("tilt_tau");
-pub const LEANS_THRESHOLD: u32 = vr("leans_threshold");
+pub const CANAL_TAU: u32 = vr_of(&ALL, "canal_tau");
+pub const ADAPTATION_TAU: u32 = vr_of(&ALL, "adaptation_tau");
+pub const CANAL_THRESHOLD: u32 = vr_of(&ALL, "canal_threshold");
+pub const TILT_TAU: u32 = vr_of(&ALL, "tilt_tau");
+pub const LEANS_THRESHOLD: u32 = vr_of(&ALL, "leans_threshold");
 
 // --- outputs
-pub const POSITION: [u32; 3] = triad("surge", "sway", "heave");
-pub const EULER: [u32; 3] = triad("roll", "pitch", "yaw");
+pub const POSITION: [u32; 3] = vrs_of(&ALL, ["surge", "sway", "heave"]);
+pub const EULER: [u32; 3] = vrs_of(&ALL, ["roll", "pitch", "yaw"]);
 pub const LEG: [u32; 6] = six!("leg_");
 pub const LEG_RATE: [u32; 6] = six!("leg_rate_");
-pub const SATURATED: u32 = vr("saturated");
-pub const PERCEIVED: [u32; 2] = [vr("perceived_roll"), vr("perceived_pitch")];
-pub const PERCEIVED_AIRCRAFT: [u32; 2] = [
-    vr("perceived_roll_aircraft"),
-    vr("perceived_pitch_aircraft"),
-];
-pub const FELT_F: [u32; 3] = triad("felt_f_x", "felt_f_y", "felt_f_z");
-pub const FELT_W: [u32; 3] = triad("felt_w_x", "felt_w_y", "felt_w_z");
-pub const FELT_F_AIRCRAFT: [u32; 3] = triad(
-    "felt_f_aircraft_x",
-    "felt_f_aircraft_y",
-    "felt_f_aircraft_z",
+pub const SATURATED: u32 = vr_of(&ALL, "saturated");
+pub const PERCEIVED: [u32; 2] = vrs_of(&ALL, ["perceived_roll", "perceived_pitch"]);
+pub const PERCEIVED_AIRCRAFT: [u32; 2] = vrs_of(
+    &ALL,
+    ["perceived_roll_aircraft", "perceived_pitch_aircraft"],
 );
-pub const FELT_W_AIRCRAFT: [u32; 3] = triad(
-    "felt_w_aircraft_x",
-    "felt_w_aircraft_y",
-    "felt_w_aircraft_z",
+pub const FELT_F: [u32; 3] = vrs_of(&ALL, ["felt_f_x", "felt_f_y", "felt_f_z"]);
+pub const FELT_W: [u32; 3] = vrs_of(&ALL, ["felt_w_x", "felt_w_y", "felt_w_z"]);
+pub const FELT_F_AIRCRAFT: [u32; 3] = vrs_of(
+    &ALL,
+    [
+        "felt_f_aircraft_x",
+        "felt_f_aircraft_y",
+        "felt_f_aircraft_z",
+    ],
 );
-pub const LEANS: u32 = vr("leans");
-pub const LEANS_PLATFORM: u32 = vr("leans_platform");
+pub const FELT_W_AIRCRAFT: [u32; 3] = vrs_of(
+    &ALL,
+    [
+        "felt_w_aircraft_x",
+        "felt_w_aircraft_y",
+        "felt_w_aircraft_z",
+    ],
+);
+pub const LEANS: u32 = vr_of(&ALL, "leans");
+pub const LEANS_PLATFORM: u32 = vr_of(&ALL, "leans_platform");
 
 // --- the motion computer
-pub const FRAME_RATE: u32 = vr("frame_rate");
+pub const FRAME_RATE: u32 = vr_of(&ALL, "frame_rate");

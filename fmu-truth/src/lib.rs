@@ -198,21 +198,19 @@ pub struct Truth {
 
 /// The value references `first..end` of each [`group`]'s outputs, in table order: contiguous
 /// within a group; between the navigation group and the quaternion sits `mission_end`.
-const GROUPS: [(u32, u32); group::COUNT] = {
-    const fn vr(name: &str) -> u32 {
-        vr_of(VARIABLES, name)
-    }
-    [
-        (FIRST_OUTPUT, vr("alt")),
-        (vr("alt"), vr("v_north")),
-        (vr("v_north"), vr("roll")),
-        (vr("roll"), vr("f_x")),
-        (vr("f_x"), vr("dtheta_x")),
-        (vr("dtheta_x"), vr("lat_rate")),
-        (vr("lat_rate"), vr("gravity") + 1),
-        (vr("q0"), vr("q3") + 1),
-    ]
-};
+const GROUPS: [(u32, u32); group::COUNT] = [
+    (FIRST_OUTPUT, vr_of(VARIABLES, "alt")),
+    (vr_of(VARIABLES, "alt"), vr_of(VARIABLES, "v_north")),
+    (vr_of(VARIABLES, "v_north"), vr_of(VARIABLES, "roll")),
+    (vr_of(VARIABLES, "roll"), vr_of(VARIABLES, "f_x")),
+    (vr_of(VARIABLES, "f_x"), vr_of(VARIABLES, "dtheta_x")),
+    (vr_of(VARIABLES, "dtheta_x"), vr_of(VARIABLES, "lat_rate")),
+    (
+        vr_of(VARIABLES, "lat_rate"),
+        vr_of(VARIABLES, "gravity") + 1,
+    ),
+    (vr_of(VARIABLES, "q0"), vr_of(VARIABLES, "q3") + 1),
+];
 /// The value references from the first output to the last (`mission_end` among them).
 const OUTPUT_COUNT: usize = (GROUPS[group::COUNT - 1].1 - FIRST_OUTPUT) as usize;
 
