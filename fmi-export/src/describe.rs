@@ -72,16 +72,15 @@ fn scalar_variable(vr: usize, v: &Var) -> md::ScalarVariable {
             display_unit,
         } => md::VariableKind::Real {
             declared_type: None,
-            quantity: None,
-            relative_quantity: false,
-            unbounded: false,
+            attributes: md::RealAttributes {
+                unit: unit.map(str::to_owned),
+                display_unit: display_unit.map(str::to_owned),
+                min: finite(min),
+                max: finite(max),
+                ..md::RealAttributes::default()
+            },
             derivative: None,
             reinit: false,
-            unit: unit.map(str::to_owned),
-            display_unit: display_unit.map(str::to_owned),
-            min: finite(min),
-            max: finite(max),
-            nominal: None,
             start,
         },
         Kind::Integer { start, min, max } => md::VariableKind::Integer {

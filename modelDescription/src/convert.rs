@@ -10,7 +10,9 @@
 //! Offsets are left out for a `relativeQuantity` (a difference of temperatures has none).
 //! Unit names compare without spaces, with `µ`/`μ` as `u`, `°` as `deg` and `√x` as `sqrt(x)`.
 
-use crate::{BaseUnit, Error, ModelDescription, ScalarVariable, Unit, VariableKind};
+use crate::{
+    BaseUnit, Error, ModelDescription, RealAttributes, ScalarVariable, Unit, VariableKind,
+};
 
 /// How a value in a declared unit becomes a value in the variable's unit.
 #[derive(Debug, Clone, Copy)]
@@ -74,10 +76,10 @@ impl ModelDescription {
     /// Every unit a value of `var` may be written in, by name, with how it converts: its own
     /// unit, that unit's display units, then the other units of the same base and theirs.
     fn unit_paths<'a>(&'a self, var: &'a ScalarVariable) -> Vec<(&'a str, Path)> {
-        let VariableKind::Real {
-            unit: Some(unit), ..
-        } = &var.kind
-        else {
+        let VariableKind::Real { attributes, .. } = &var.kind else {
+            return Vec::new();
+        };
+        let Some(unit) = &attributes.unit else {
             return Vec::new();
         };
         let mut paths = vec![(unit.as_str(), Path::SAME)];
@@ -143,7 +145,10 @@ impl ModelDescription {
         let relative = matches!(
             var.kind,
             VariableKind::Real {
-                relative_quantity: true,
+                attributes: RealAttributes {
+                    relative_quantity: true,
+                    ..
+                },
                 ..
             }
         );

@@ -18,8 +18,8 @@ use crate::read::{
 };
 use crate::xml::real;
 use crate::{
-    Causality, CoSimulation, Error, ModelDescription, ModelStructure, ScalarVariable, Unknown,
-    Variability, VariableKind,
+    Causality, CoSimulation, Error, ModelDescription, ModelStructure, RealAttributes,
+    ScalarVariable, Unknown, Variability, VariableKind,
 };
 
 fn attr(out: &mut String, name: &str, value: &str) {
@@ -215,21 +215,15 @@ fn variable(o: &mut String, v: &ScalarVariable) -> Result<(), Error> {
     let mut string_start = None;
     match &v.kind {
         VariableKind::Real {
-            quantity,
-            unit,
-            display_unit,
-            min,
-            max,
-            nominal,
-            start,
-            ..
+            attributes, start, ..
         } => {
-            opt_attr(o, "quantity", quantity.as_deref());
-            opt_attr(o, "unit", unit.as_deref());
-            opt_attr(o, "displayUnit", display_unit.as_deref());
-            real_attr(o, "min", *min, &at)?;
-            real_attr(o, "max", *max, &at)?;
-            real_attr(o, "nominal", *nominal, &at)?;
+            // The FMI 3.0 writer has never written relativeQuantity and unbounded.
+            opt_attr(o, "quantity", attributes.quantity.as_deref());
+            opt_attr(o, "unit", attributes.unit.as_deref());
+            opt_attr(o, "displayUnit", attributes.display_unit.as_deref());
+            real_attr(o, "min", attributes.min, &at)?;
+            real_attr(o, "max", attributes.max, &at)?;
+            real_attr(o, "nominal", attributes.nominal, &at)?;
             real_attr(o, "start", *start, &at)?;
         }
         VariableKind::Integer {
@@ -399,14 +393,16 @@ fn read_variable(at: Attrs) -> Result<ScalarVariable, Error> {
     let kind = match e.name.as_str() {
         "Float64" => VariableKind::Real {
             declared_type: at.text("declaredType"),
-            quantity: at.text("quantity"),
-            unit: at.text("unit"),
-            display_unit: at.text("displayUnit"),
-            relative_quantity: at.flag("relativeQuantity")?,
-            min: at.real("min")?,
-            max: at.real("max")?,
-            nominal: at.real("nominal")?,
-            unbounded: at.flag("unbounded")?,
+            attributes: RealAttributes {
+                quantity: at.text("quantity"),
+                unit: at.text("unit"),
+                display_unit: at.text("displayUnit"),
+                relative_quantity: at.flag("relativeQuantity")?,
+                min: at.real("min")?,
+                max: at.real("max")?,
+                nominal: at.real("nominal")?,
+                unbounded: at.flag("unbounded")?,
+            },
             start: at.real("start")?,
             derivative: at.uint("derivative")?,
             reinit: at.flag("reinit")?,

@@ -19,14 +19,11 @@
 //!     initial: None,
 //!     kind: VariableKind::Real {
 //!         declared_type: None,
-//!         quantity: None,
-//!         unit: Some("rad/s".to_owned()),
-//!         display_unit: Some("deg/h".to_owned()),
-//!         relative_quantity: false,
-//!         min: None,
-//!         max: None,
-//!         nominal: None,
-//!         unbounded: false,
+//!         attributes: RealAttributes {
+//!             unit: Some("rad/s".to_owned()),
+//!             display_unit: Some("deg/h".to_owned()),
+//!             ..RealAttributes::default()
+//!         },
 //!         start: None,
 //!         derivative: None,
 //!         reinit: false,
@@ -310,19 +307,27 @@ pub struct SimpleType {
     pub kind: SimpleTypeKind,
 }
 
+/// The attributes a Real variable shares with a Real [`SimpleType`] (FMI 2.0.4 §2.2.3,
+/// `fmi2RealAttributes`): what a variable inherits from its `declaredType` for each one it
+/// does not give itself.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RealAttributes {
+    pub quantity: Option<String>,
+    pub unit: Option<String>,
+    pub display_unit: Option<String>,
+    /// A difference quantity, to which a unit's offset does not apply.
+    pub relative_quantity: bool,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    /// The solver should not bound the error of this (usually unbounded) state.
+    pub unbounded: bool,
+}
+
 /// The type element of a `<SimpleType>` with the attributes variables inherit.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SimpleTypeKind {
-    Real {
-        quantity: Option<String>,
-        unit: Option<String>,
-        display_unit: Option<String>,
-        relative_quantity: bool,
-        min: Option<f64>,
-        max: Option<f64>,
-        nominal: Option<f64>,
-        unbounded: bool,
-    },
+    Real(RealAttributes),
     Integer {
         quantity: Option<String>,
         min: Option<i32>,
@@ -341,7 +346,7 @@ impl SimpleTypeKind {
     /// The element name (`Real`, `Integer`, `Boolean`, `String`, `Enumeration`).
     pub const fn type_name(&self) -> &'static str {
         match self {
-            SimpleTypeKind::Real { .. } => "Real",
+            SimpleTypeKind::Real(_) => "Real",
             SimpleTypeKind::Integer { .. } => "Integer",
             SimpleTypeKind::Boolean => "Boolean",
             SimpleTypeKind::String => "String",
@@ -446,16 +451,8 @@ pub enum VariableKind {
     Real {
         /// Name of a Real [`SimpleType`].
         declared_type: Option<String>,
-        quantity: Option<String>,
-        unit: Option<String>,
-        display_unit: Option<String>,
-        /// A difference quantity, to which a unit's offset does not apply.
-        relative_quantity: bool,
-        min: Option<f64>,
-        max: Option<f64>,
-        nominal: Option<f64>,
-        /// The solver should not bound the error of this (usually unbounded) state.
-        unbounded: bool,
+        /// Effective: what the variable gives, else what its `declared_type` does.
+        attributes: RealAttributes,
         start: Option<f64>,
         /// 1-based index of the variable this one is the time derivative of.
         derivative: Option<u32>,
@@ -534,7 +531,7 @@ impl VariableKind {
     /// The unit of a Real (values are exchanged in it); `None` for other types.
     pub fn unit(&self) -> Option<&str> {
         match self {
-            VariableKind::Real { unit, .. } => unit.as_deref(),
+            VariableKind::Real { attributes, .. } => attributes.unit.as_deref(),
             _ => None,
         }
     }
@@ -542,7 +539,7 @@ impl VariableKind {
     /// The display unit of a Real; `None` for other types.
     pub fn display_unit(&self) -> Option<&str> {
         match self {
-            VariableKind::Real { display_unit, .. } => display_unit.as_deref(),
+            VariableKind::Real { attributes, .. } => attributes.display_unit.as_deref(),
             _ => None,
         }
     }
@@ -559,7 +556,7 @@ impl VariableKind {
 
     fn bounds(&self) -> (Option<f64>, Option<f64>) {
         match self {
-            VariableKind::Real { min, max, .. } => (*min, *max),
+            VariableKind::Real { attributes, .. } => (attributes.min, attributes.max),
             VariableKind::Integer { min, max, .. } | VariableKind::Enumeration { min, max, .. } => {
                 (min.map(f64::from), max.map(f64::from))
             }

@@ -9,8 +9,9 @@ use quick_xml::{Reader, XmlVersion};
 
 use crate::{
     BaseUnit, Category, Causality, CoSimulation, DefaultExperiment, DisplayUnit, EnumerationItem,
-    Error, Initial, ModelDescription, ModelExchange, ModelStructure, ScalarVariable, SimpleType,
-    SimpleTypeKind, Unit, Unknown, Variability, VariableKind, VariableNamingConvention,
+    Error, Initial, ModelDescription, ModelExchange, ModelStructure, RealAttributes,
+    ScalarVariable, SimpleType, SimpleTypeKind, Unit, Unknown, Variability, VariableKind,
+    VariableNamingConvention,
 };
 
 /// The type elements of a ScalarVariable or SimpleType.
@@ -412,7 +413,7 @@ fn simple_type(type_at: Attrs) -> Result<SimpleType, Error> {
     let t = e.type_element(label)?;
     let at = Attrs { element: t, label };
     let kind = match t.name.as_str() {
-        "Real" => real_type(&at, None)?,
+        "Real" => SimpleTypeKind::Real(real_attributes(&at, None)?),
         "Integer" => {
             let (quantity, min, max) = integer_type(&at, None)?;
             SimpleTypeKind::Integer { quantity, min, max }
@@ -442,39 +443,22 @@ fn simple_type(type_at: Attrs) -> Result<SimpleType, Error> {
 
 /// The attributes a Real shares with its declared type; each one the element lacks comes from
 /// `base` (the declared type's, already checked to be Real).
-fn real_type(at: &Attrs, base: Option<&SimpleTypeKind>) -> Result<SimpleTypeKind, Error> {
-    let (quantity, unit, display_unit, relative_quantity, min, max, nominal, unbounded) = match base
-    {
-        Some(SimpleTypeKind::Real {
-            quantity,
-            unit,
-            display_unit,
-            relative_quantity,
-            min,
-            max,
-            nominal,
-            unbounded,
-        }) => (
-            quantity.clone(),
-            unit.clone(),
-            display_unit.clone(),
-            *relative_quantity,
-            *min,
-            *max,
-            *nominal,
-            *unbounded,
-        ),
-        _ => Default::default(),
+fn real_attributes(at: &Attrs, base: Option<&SimpleTypeKind>) -> Result<RealAttributes, Error> {
+    let base = match base {
+        Some(SimpleTypeKind::Real(base)) => base.clone(),
+        _ => RealAttributes::default(),
     };
-    Ok(SimpleTypeKind::Real {
-        quantity: at.text("quantity").or(quantity),
-        unit: at.text("unit").or(unit),
-        display_unit: at.text("displayUnit").or(display_unit),
-        relative_quantity: at.boolean("relativeQuantity")?.unwrap_or(relative_quantity),
-        min: at.real("min")?.or(min),
-        max: at.real("max")?.or(max),
-        nominal: at.real("nominal")?.or(nominal),
-        unbounded: at.boolean("unbounded")?.unwrap_or(unbounded),
+    Ok(RealAttributes {
+        quantity: at.text("quantity").or(base.quantity),
+        unit: at.text("unit").or(base.unit),
+        display_unit: at.text("displayUnit").or(base.display_unit),
+        relative_quantity: at
+            .boolean("relativeQuantity")?
+            .unwrap_or(base.relative_quantity),
+        min: at.real("min")?.or(base.min),
+        max: at.real("max")?.or(base.max),
+        nominal: at.real("nominal")?.or(base.nominal),
+        unbounded: at.boolean("unbounded")?.unwrap_or(base.unbounded),
     })
 }
 
@@ -543,35 +527,13 @@ fn kind(
         }
     };
     Ok(match t.name.as_str() {
-        "Real" => {
-            let SimpleTypeKind::Real {
-                quantity,
-                unit,
-                display_unit,
-                relative_quantity,
-                min,
-                max,
-                nominal,
-                unbounded,
-            } = real_type(&at, base)?
-            else {
-                unreachable!("real_type returns Real")
-            };
-            VariableKind::Real {
-                declared_type,
-                quantity,
-                unit,
-                display_unit,
-                relative_quantity,
-                min,
-                max,
-                nominal,
-                unbounded,
-                start: at.real("start")?,
-                derivative: at.uint("derivative")?,
-                reinit: at.flag("reinit")?,
-            }
-        }
+        "Real" => VariableKind::Real {
+            declared_type,
+            attributes: real_attributes(&at, base)?,
+            start: at.real("start")?,
+            derivative: at.uint("derivative")?,
+            reinit: at.flag("reinit")?,
+        },
         "Integer" => {
             let (quantity, min, max) = integer_type(&at, base)?;
             VariableKind::Integer {

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use crate::{BaseUnit, DisplayUnit, Error, ScalarVariable, Unit, VariableKind};
+use crate::{BaseUnit, DisplayUnit, Error, RealAttributes, ScalarVariable, Unit, VariableKind};
 
 struct UnitSpec {
     name: &'static str,
@@ -180,12 +180,12 @@ pub fn builtin_unit(name: &str) -> Option<Unit> {
 pub fn unit_definitions(vars: &[ScalarVariable]) -> Result<Vec<Unit>, Error> {
     let mut used = vec![false; UNITS.len()];
     for v in vars {
-        let VariableKind::Real {
-            unit, display_unit, ..
-        } = &v.kind
-        else {
+        let VariableKind::Real { attributes, .. } = &v.kind else {
             continue;
         };
+        let RealAttributes {
+            unit, display_unit, ..
+        } = attributes;
         let Some(unit) = unit else {
             if let Some(display_unit) = display_unit {
                 return Err(Error::UnknownDisplayUnit {

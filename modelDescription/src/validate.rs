@@ -10,8 +10,8 @@ use crate::names::{
 };
 use crate::structure::{is_derivative, is_initial_unknown};
 use crate::{
-    Causality, Error, Initial, ModelDescription, ScalarVariable, SimpleTypeKind, Unknown,
-    VariableKind, VariableNamingConvention, allowed_initials, is_valid_combination,
+    Causality, Error, Initial, ModelDescription, RealAttributes, ScalarVariable, SimpleTypeKind,
+    Unknown, VariableKind, VariableNamingConvention, allowed_initials, is_valid_combination,
 };
 
 pub(crate) fn problems(md: &ModelDescription) -> Vec<String> {
@@ -331,11 +331,15 @@ fn kind(md: &ModelDescription, v: &ScalarVariable, label: &str, p: &mut Vec<Stri
     }
     match &v.kind {
         VariableKind::Real {
-            unit,
-            display_unit,
-            min,
-            max,
-            nominal,
+            attributes:
+                RealAttributes {
+                    unit,
+                    display_unit,
+                    min,
+                    max,
+                    nominal,
+                    ..
+                },
             start,
             derivative,
             ..

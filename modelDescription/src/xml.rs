@@ -6,7 +6,8 @@ use serde::Serialize;
 use crate::names::illegal_xml_char;
 use crate::{
     BaseUnit, Category, CoSimulation, DefaultExperiment, EnumerationItem, Error, ModelDescription,
-    ModelStructure, ScalarVariable, SimpleType, SimpleTypeKind, Unit, Unknown, VariableKind,
+    ModelStructure, RealAttributes, ScalarVariable, SimpleType, SimpleTypeKind, Unit, Unknown,
+    VariableKind,
 };
 
 const DECLARATION: &str = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -385,27 +386,8 @@ impl<'a> SimpleTypeXml<'a> {
             enumeration: None,
         };
         match &t.kind {
-            SimpleTypeKind::Real {
-                quantity,
-                unit,
-                display_unit,
-                relative_quantity,
-                min,
-                max,
-                nominal,
-                unbounded,
-            } => {
-                st.real = Some(RealXml {
-                    quantity: opt_text(quantity.as_ref(), attr("quantity"))?,
-                    unit: opt_text(unit.as_ref(), attr("unit"))?,
-                    display_unit: opt_text(display_unit.as_ref(), attr("displayUnit"))?,
-                    relative_quantity: *relative_quantity,
-                    min: opt_real(*min, attr("min"))?,
-                    max: opt_real(*max, attr("max"))?,
-                    nominal: opt_real(*nominal, attr("nominal"))?,
-                    unbounded: *unbounded,
-                    ..RealXml::default()
-                });
+            SimpleTypeKind::Real(attributes) => {
+                st.real = Some(RealXml::attributes(attributes, attr)?);
             }
             SimpleTypeKind::Integer { quantity, min, max } => {
                 st.integer = Some(IntegerXml {
@@ -545,6 +527,27 @@ struct RealXml<'a> {
     reinit: bool,
 }
 
+impl<'a> RealXml<'a> {
+    /// The [`RealAttributes`] a variable shares with a SimpleType; `attr` names where an
+    /// attribute is, for the error of one that cannot be written.
+    fn attributes<F: FnOnce() -> String>(
+        a: &'a RealAttributes,
+        attr: impl Fn(&'static str) -> F,
+    ) -> Result<Self, Error> {
+        Ok(RealXml {
+            quantity: opt_text(a.quantity.as_ref(), attr("quantity"))?,
+            unit: opt_text(a.unit.as_ref(), attr("unit"))?,
+            display_unit: opt_text(a.display_unit.as_ref(), attr("displayUnit"))?,
+            relative_quantity: a.relative_quantity,
+            min: opt_real(a.min, attr("min"))?,
+            max: opt_real(a.max, attr("max"))?,
+            nominal: opt_real(a.nominal, attr("nominal"))?,
+            unbounded: a.unbounded,
+            ..RealXml::default()
+        })
+    }
+}
+
 /// `<Integer>` or `<Enumeration>` of a variable, or `<Integer>` of a SimpleType.
 #[derive(Serialize, Default)]
 struct IntegerXml<'a> {
@@ -597,32 +600,19 @@ impl<'a> ScalarVariableXml<'a> {
         match &v.kind {
             VariableKind::Real {
                 declared_type,
-                quantity,
-                unit,
-                display_unit,
-                relative_quantity,
-                min,
-                max,
-                nominal,
-                unbounded,
+                attributes,
                 start,
                 derivative,
                 reinit,
             } => {
-                sv.real = Some(RealXml {
-                    declared_type: declared(declared_type.as_ref())?,
-                    quantity: opt_text(quantity.as_ref(), attr("quantity"))?,
-                    unit: opt_text(unit.as_ref(), attr("unit"))?,
-                    display_unit: opt_text(display_unit.as_ref(), attr("displayUnit"))?,
-                    relative_quantity: *relative_quantity,
-                    min: opt_real(*min, attr("min"))?,
-                    max: opt_real(*max, attr("max"))?,
-                    nominal: opt_real(*nominal, attr("nominal"))?,
-                    unbounded: *unbounded,
-                    start: opt_real(*start, attr("start"))?,
-                    derivative: *derivative,
-                    reinit: *reinit,
-                });
+                // In the order of the attributes, so that the first bad one is named.
+                let declared_type = declared(declared_type.as_ref())?;
+                let mut real = RealXml::attributes(attributes, attr)?;
+                real.declared_type = declared_type;
+                real.start = opt_real(*start, attr("start"))?;
+                real.derivative = *derivative;
+                real.reinit = *reinit;
+                sv.real = Some(real);
             }
             VariableKind::Integer {
                 declared_type,

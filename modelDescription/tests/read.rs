@@ -74,7 +74,7 @@ fn everything() -> ModelDescription {
         SimpleType {
             name: "Angle".to_owned(),
             description: some("plane angle"),
-            kind: SimpleTypeKind::Real {
+            kind: SimpleTypeKind::Real(RealAttributes {
                 quantity: some("Angle"),
                 unit: some("rad"),
                 display_unit: some("deg"),
@@ -83,7 +83,7 @@ fn everything() -> ModelDescription {
                 max: Some(4.0),
                 nominal: Some(0.5),
                 unbounded: true,
-            },
+            }),
         },
         SimpleType {
             name: "Count".to_owned(),
@@ -131,14 +131,16 @@ fn everything() -> ModelDescription {
             Causality::Output,
             VariableKind::Real {
                 declared_type: some("Angle"),
-                quantity: some("Angle"),
-                unit: some("rad"),
-                display_unit: some("deg"),
-                relative_quantity: true,
-                min: Some(-4.0),
-                max: Some(4.0),
-                nominal: Some(0.5),
-                unbounded: true,
+                attributes: RealAttributes {
+                    quantity: some("Angle"),
+                    unit: some("rad"),
+                    display_unit: some("deg"),
+                    relative_quantity: true,
+                    min: Some(-4.0),
+                    max: Some(4.0),
+                    nominal: Some(0.5),
+                    unbounded: true,
+                },
                 start: None,
                 derivative: None,
                 reinit: false,
@@ -150,14 +152,16 @@ fn everything() -> ModelDescription {
             Causality::Local,
             VariableKind::Real {
                 declared_type: None,
-                quantity: some("AngularVelocity"),
-                unit: some("rad/s"),
-                display_unit: some("deg/h"),
-                relative_quantity: false,
-                min: Some(-1e-3),
-                max: Some(1e3),
-                nominal: Some(7.292115e-5),
-                unbounded: false,
+                attributes: RealAttributes {
+                    quantity: some("AngularVelocity"),
+                    unit: some("rad/s"),
+                    display_unit: some("deg/h"),
+                    relative_quantity: false,
+                    min: Some(-1e-3),
+                    max: Some(1e3),
+                    nominal: Some(7.292115e-5),
+                    unbounded: false,
+                },
                 start: Some(0.25),
                 derivative: Some(1),
                 reinit: true,
@@ -323,7 +327,7 @@ fn reference_fmu_style() {
     assert_eq!(h.unit(), Some("m"));
     let VariableKind::Real {
         declared_type,
-        quantity,
+        attributes: RealAttributes { quantity, .. },
         start,
         ..
     } = &h.kind
@@ -421,12 +425,16 @@ fn dymola_style() {
 
     // Overrides win, the rest comes from the declared type.
     let VariableKind::Real {
-        quantity,
-        unit,
-        display_unit,
-        min,
-        nominal,
-        unbounded,
+        attributes:
+            RealAttributes {
+                quantity,
+                unit,
+                display_unit,
+                min,
+                nominal,
+                unbounded,
+                ..
+            },
         start,
         ..
     } = &md.variable("T_amb").unwrap().kind
@@ -496,8 +504,11 @@ fn dymola_style() {
     assert!(matches!(
         der.kind,
         VariableKind::Real {
+            attributes: RealAttributes {
+                relative_quantity: true,
+                ..
+            },
             derivative: Some(1),
-            relative_quantity: true,
             ..
         }
     ));
@@ -738,12 +749,16 @@ fn xs_double_and_xs_boolean_spellings() {
     );
     let md = read(&xml);
     let VariableKind::Real {
-        min,
-        max,
-        nominal,
+        attributes:
+            RealAttributes {
+                min,
+                max,
+                nominal,
+                relative_quantity,
+                unbounded,
+                ..
+            },
         start,
-        relative_quantity,
-        unbounded,
         ..
     } = md.model_variables[0].kind
     else {

@@ -196,7 +196,11 @@ fn unit_definitions_reject_unknown_units_naming_them() {
     );
 
     let mut vars = common::variables();
-    if let VariableKind::Real { display_unit, .. } = &mut vars[1].kind {
+    if let VariableKind::Real {
+        attributes: RealAttributes { display_unit, .. },
+        ..
+    } = &mut vars[1].kind
+    {
         *display_unit = Some("deg".to_owned());
     }
     let message = unit_definitions(&vars).unwrap_err().to_string();
@@ -209,7 +213,10 @@ fn unit_definitions_reject_unknown_units_naming_them() {
 
     let mut vars = common::variables();
     if let VariableKind::Real {
-        unit, display_unit, ..
+        attributes: RealAttributes {
+            unit, display_unit, ..
+        },
+        ..
     } = &mut vars[2].kind
     {
         *unit = None;

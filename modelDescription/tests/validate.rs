@@ -59,9 +59,9 @@ fn real_attrs(
 ) {
     match &mut v.kind {
         VariableKind::Real {
-            min,
-            max,
-            nominal,
+            attributes: RealAttributes {
+                min, max, nominal, ..
+            },
             start,
             ..
         } => (min, max, nominal, start),
@@ -394,7 +394,11 @@ fn units_must_be_defined_and_display_units_belong_to_them() {
     );
     assert_flags(
         &changed(|md| {
-            if let VariableKind::Real { display_unit, .. } = &mut md.model_variables[OMEGA].kind {
+            if let VariableKind::Real {
+                attributes: RealAttributes { display_unit, .. },
+                ..
+            } = &mut md.model_variables[OMEGA].kind
+            {
                 *display_unit = Some("deg".to_owned());
             }
         }),
@@ -406,7 +410,11 @@ fn units_must_be_defined_and_display_units_belong_to_them() {
     assert_flags(
         &changed(|md| {
             if let VariableKind::Real {
-                unit, display_unit, ..
+                attributes:
+                    RealAttributes {
+                        unit, display_unit, ..
+                    },
+                ..
             } = &mut md.model_variables[ROLL].kind
             {
                 *unit = None;

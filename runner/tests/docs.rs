@@ -105,7 +105,9 @@ fn the_ins_parameter_table_is_what_the_fmu_declares() {
                 assert_eq!(codes(&row[1]), [unit], "{name}: unit");
                 assert_eq!(codes(&row[2]), declared[1..], "{name}: the units it takes");
                 let (min, max) = match v.kind {
-                    cosim::model_description::VariableKind::Real { min, max, .. } => (min, max),
+                    cosim::model_description::VariableKind::Real { ref attributes, .. } => {
+                        (attributes.min, attributes.max)
+                    }
                     _ => unreachable!(),
                 };
                 let range = match (min, max) {

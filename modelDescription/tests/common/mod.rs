@@ -22,14 +22,16 @@ pub fn real(
         initial,
         kind: VariableKind::Real {
             declared_type: None,
-            quantity: None,
-            unit: unit.map(str::to_owned),
-            display_unit: None,
-            relative_quantity: false,
-            min: None,
-            max: None,
-            nominal: None,
-            unbounded: false,
+            attributes: RealAttributes {
+                quantity: None,
+                unit: unit.map(str::to_owned),
+                display_unit: None,
+                relative_quantity: false,
+                min: None,
+                max: None,
+                nominal: None,
+                unbounded: false,
+            },
             start,
             derivative: None,
             reinit: false,
@@ -49,7 +51,11 @@ pub fn variables() -> Vec<ScalarVariable> {
         Some("rad/s"),
         Some(0.0),
     );
-    if let VariableKind::Real { display_unit, .. } = &mut omega.kind {
+    if let VariableKind::Real {
+        attributes: RealAttributes { display_unit, .. },
+        ..
+    } = &mut omega.kind
+    {
         *display_unit = Some("deg/h".to_owned());
     }
     let mut g = real(

@@ -133,8 +133,12 @@ pub fn from_flight(flight: &Flight, sources: &[(String, String)]) -> Result<Ssd>
                 _ => continue,
             };
             let ty = match &v.kind {
-                VariableKind::Real { unit, .. } => Some(ConnectorType::Real(
-                    unit.as_ref().filter(|u| base_unit(u).is_some()).cloned(),
+                VariableKind::Real { attributes, .. } => Some(ConnectorType::Real(
+                    attributes
+                        .unit
+                        .as_ref()
+                        .filter(|u| base_unit(u).is_some())
+                        .cloned(),
                 )),
                 VariableKind::Integer { .. } => Some(ConnectorType::Integer),
                 VariableKind::Boolean { .. } => Some(ConnectorType::Boolean),
