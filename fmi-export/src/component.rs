@@ -9,11 +9,11 @@ use std::ffi::{CString, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use crate::instance::{CAT_ERROR, CAT_FATAL, CAT_WARNING, Instance, Names, Result};
+use crate::instance::{CAT_ERROR, CAT_FATAL, CAT_WARNING, Instance, Names};
 use crate::model::Model;
 use crate::ptr::panic_message;
 use crate::serialize::fnv64_salted;
-use crate::status::{Failure, Severity};
+use crate::status::{Failure, Result, Severity};
 
 /// What differs between FMI 2.0 and FMI 3.0 in a component; implemented by a zero-sized type
 /// in each version's crate.

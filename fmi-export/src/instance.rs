@@ -10,11 +10,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::{Context, Model};
 use crate::state::{self, Mask, State};
-use crate::status::{Done, Failure, Severity};
+use crate::status::{Done, Failure, Result, Severity};
 use crate::values::Values;
 use crate::var::{Kind, Var, VarType};
-
-pub type Result<T> = std::result::Result<T, Failure>;
 
 /// The log categories every FMU declares; messages of status OK go to `logEvents`.
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [

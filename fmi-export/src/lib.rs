@@ -35,12 +35,11 @@ pub use component::{Component, Version};
 pub use describe::{guid, model_description};
 pub use documentation::documentation_html;
 pub use instance::{
-    CAT_ERROR, CAT_EVENTS, CAT_FATAL, CAT_WARNING, Instance, LOG_CATEGORIES, Names, Result,
-    Snapshot,
+    CAT_ERROR, CAT_EVENTS, CAT_FATAL, CAT_WARNING, Instance, LOG_CATEGORIES, Names, Snapshot,
 };
 pub use model::{Context, Experiment, Model};
 pub use model_description::{Causality, Initial, Variability};
 pub use serialize::{deserialize, serialize};
-pub use status::{Done, Failure, Severity};
+pub use status::{Done, Failure, Result, Severity};
 pub use values::Values;
 pub use var::{Group, Kind, Var, VarType, concat_tables, run_of, table_len, vr_of, vrs_of};

@@ -5,8 +5,7 @@
 use std::ffi::{CStr, CString, c_char};
 use std::panic::catch_unwind;
 
-use crate::instance::Result;
-use crate::status::Failure;
+use crate::status::{Failure, Result};
 
 pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     payload

@@ -1,5 +1,6 @@
-//! The byte format of `fmi2SerializeFMUstate`: a header that ties the state to this model,
-//! a postcard payload, and a checksum so that a corrupt buffer is refused rather than loaded.
+//! The byte format of `fmi2SerializeFMUstate` and `fmi3SerializeFMUState`: a header that ties
+//! the state to this model, a postcard payload, and a checksum so that a corrupt buffer is
+//! refused rather than loaded. It must not know C buffers: the callers copy the bytes.
 
 use crate::describe::guid_hash;
 use crate::instance::Snapshot;

@@ -7,10 +7,10 @@
 
 use std::ffi::{c_char, c_void};
 
-use crate::instance::{Instance, Result, Snapshot};
+use crate::instance::{Instance, Snapshot};
 use crate::model::Model;
 use crate::ptr::{slice, slice_mut, strings};
-use crate::status::Failure;
+use crate::status::{Failure, Result};
 use crate::{serialize, state};
 
 /// Stores `snapshot` into `*state`: a new one for a NULL state, otherwise, as FMI 2.0.4 §2.1.8

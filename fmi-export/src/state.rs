@@ -1,5 +1,6 @@
 //! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4 §4.2.4) as a table of which calls each
-//! state allows, the same masks the Modelica Reference FMUs' `fmi2Functions.c` uses.
+//! state allows, the same masks the Modelica Reference FMUs' `fmi2Functions.c` uses; FMI 3.0's
+//! states map onto it (see `fmi3-export`). It must not know instances or C functions.
 
 use serde::{Deserialize, Serialize};
 

@@ -13,6 +13,9 @@
 //! | [`Severity::Terminate`] | fmi2Discard, message logged, `fmi2Terminated` true | stepFailed, time `t` |
 //! | [`Severity::Error`] | fmi2Error, message logged | error |
 //! | [`Severity::Fatal`] | fmi2Fatal, message logged | fatal: only fmi2FreeInstance is left |
+//!
+//! FMI 3.0 has the same statuses (`fmi3OK` … `fmi3Fatal`); each version's crate supplies its
+//! codes (`crate::Version`). This module must not know the codes nor the logger.
 
 /// How bad a [`Failure`] is, in the terms of the FMI 2.0.4 statuses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -77,6 +80,9 @@ impl From<&str> for Failure {
         Failure::error(message)
     }
 }
+
+/// What every call of the layer returns: done, or why not.
+pub type Result<T> = std::result::Result<T, Failure>;
 
 /// A step that was taken: cleanly, or with a warning for the master's log.
 #[derive(Debug, Clone, PartialEq, Default)]

@@ -1,4 +1,5 @@
-//! The current value of every variable, indexed by value reference.
+//! The current value of every variable, indexed by value reference. It must not know the
+//! state machine or which variable may be set when: that is the instance's.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,5 +1,10 @@
 //! The variable table: one `static` slice per model, read by get/set, by the start values and by
 //! the `modelDescription.xml` writer alike. A variable's value reference is its index in the table.
+//!
+//! It owns the row type ([`Var`], whose `Debug` text the GUID hashes), the constructors a model
+//! writes its table with, the layout of a table written in [`Group`]s, and the compile-time
+//! lookups of value references by name ([`vr_of`], [`vrs_of`], [`run_of`]). It must not know
+//! values, instances or any FMI version's calls.
 
 pub use model_description::VarType;
 use model_description::{Causality, Initial, Variability};

@@ -7,7 +7,7 @@
 //! once at initialization.
 //!
 //! It knows the truth only through its inputs, and must not know the master or the app; FMI
-//! is `fmi2-export`'s.
+//! is the export layer's (`fmi-export`, `fmi2-export`, `fmi3-export`).
 
 pub mod config;
 pub mod covariance;

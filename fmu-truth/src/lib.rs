@@ -6,7 +6,7 @@
 //! evaluates the flight at the new time.
 //!
 //! It must not know the INS, the master or any file format but its own mission files; FMI is
-//! `fmi2-export`'s.
+//! the export layer's (`fmi-export`, `fmi2-export`, `fmi3-export`).
 
 pub mod cheb;
 pub mod mission;

@@ -117,7 +117,7 @@ fn the_serialized_size_is_the_size_serialize_needs() {
     inst.ok(inst.free_fmu_state(&mut s), "fmi2FreeFMUstate");
 }
 
-/// FNV-1a 64, the checksum of fmi2-export's serialize.rs.
+/// FNV-1a 64, the checksum of fmi-export's serialize.rs.
 fn fnv64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
@@ -127,7 +127,7 @@ fn fnv64(bytes: &[u8]) -> u64 {
     h
 }
 
-/// The same state as written by another model: fmi2-export's format is "SCHULER1", a
+/// The same state as written by another model: fmi-export's format is "SCHULER1", a
 /// 16-byte GUID hash, the payload length, the payload and an FNV-1a checksum of all that.
 /// Changing the GUID hash and recomputing the checksum gives what a different Schuler FMU
 /// with the same state layout would write, which only the GUID check can catch.
@@ -135,7 +135,7 @@ fn as_another_model(bytes: &[u8]) -> Vec<u8> {
     assert_eq!(
         &bytes[..8],
         b"SCHULER1",
-        "fmi2-export's state format changed; update this test"
+        "fmi-export's state format changed; update this test"
     );
     let mut other = bytes.to_vec();
     let body = other.len() - 8;
