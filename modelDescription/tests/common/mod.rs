@@ -4,6 +4,11 @@
 
 use model_description::*;
 
+/// A description read from `xml`, which must be readable.
+pub fn read(xml: &str) -> ModelDescription {
+    ModelDescription::from_xml(xml).unwrap_or_else(|e| panic!("{e}"))
+}
+
 pub fn real(
     name: &str,
     vr: u32,
