@@ -7,7 +7,7 @@
 //! once at initialization.
 //!
 //! It knows the truth only through its inputs, and must not know the master or the app; FMI
-//! is `fmi2-export`'s.
+//! is the export layer's (`fmi-export`, `fmi2-export`, `fmi3-export`).
 
 pub mod config;
 pub mod covariance;
@@ -16,7 +16,7 @@ pub mod imu;
 pub mod variables;
 pub mod vertical;
 
-use fmi2_export::{Context, Done, Experiment, Failure, Model, Values, Var, export_fmu};
+use fmi_export::{Context, Done, Experiment, Failure, Model, Values, Var};
 use nalgebra::{Matrix3, Vector3};
 use schuler_nav::Llh;
 use schuler_nav::attitude::{Euler, c_nb_from_euler};
@@ -531,7 +531,7 @@ impl Model for Ins {
     }
 }
 
-export_fmu!(Ins);
+fmi2_export::export_fmu!(Ins);
 fmi3_export::export_fmu3!(Ins);
 
 #[cfg(test)]

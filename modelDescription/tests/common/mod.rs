@@ -4,6 +4,11 @@
 
 use model_description::*;
 
+/// A description read from `xml`, which must be readable.
+pub fn read(xml: &str) -> ModelDescription {
+    ModelDescription::from_xml(xml).unwrap_or_else(|e| panic!("{e}"))
+}
+
 pub fn real(
     name: &str,
     vr: u32,
@@ -22,14 +27,16 @@ pub fn real(
         initial,
         kind: VariableKind::Real {
             declared_type: None,
-            quantity: None,
-            unit: unit.map(str::to_owned),
-            display_unit: None,
-            relative_quantity: false,
-            min: None,
-            max: None,
-            nominal: None,
-            unbounded: false,
+            attributes: RealAttributes {
+                quantity: None,
+                unit: unit.map(str::to_owned),
+                display_unit: None,
+                relative_quantity: false,
+                min: None,
+                max: None,
+                nominal: None,
+                unbounded: false,
+            },
             start,
             derivative: None,
             reinit: false,
@@ -49,7 +56,11 @@ pub fn variables() -> Vec<ScalarVariable> {
         Some("rad/s"),
         Some(0.0),
     );
-    if let VariableKind::Real { display_unit, .. } = &mut omega.kind {
+    if let VariableKind::Real {
+        attributes: RealAttributes { display_unit, .. },
+        ..
+    } = &mut omega.kind
+    {
         *display_unit = Some("deg/h".to_owned());
     }
     let mut g = real(

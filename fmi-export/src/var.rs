@@ -1,5 +1,10 @@
 //! The variable table: one `static` slice per model, read by get/set, by the start values and by
 //! the `modelDescription.xml` writer alike. A variable's value reference is its index in the table.
+//!
+//! It owns the row type ([`Var`], whose `Debug` text the GUID hashes), the constructors a model
+//! writes its table with, the layout of a table written in [`Group`]s, and the compile-time
+//! lookups of value references by name ([`vr_of`], [`vrs_of`], [`run_of`]). It must not know
+//! values, instances or any FMI version's calls.
 
 pub use model_description::VarType;
 use model_description::{Causality, Initial, Variability};
@@ -211,7 +216,59 @@ impl Var {
     }
 }
 
-/// Finds a variable's value reference by name; for models reading their own table.
+/// A group of a variable table written in parts: single variables, or triads laid out row by
+/// row.
+pub enum Group {
+    Singles(&'static [Var]),
+    Triads(&'static [[Var; 3]]),
+}
+
+impl Group {
+    const fn len(&self) -> usize {
+        match self {
+            Group::Singles(s) => s.len(),
+            Group::Triads(t) => 3 * t.len(),
+        }
+    }
+
+    const fn get(&self, i: usize) -> Var {
+        match self {
+            Group::Singles(s) => s[i],
+            Group::Triads(t) => t[i / 3][i % 3],
+        }
+    }
+}
+
+/// The number of variables in `groups`: the length of their [`concat_tables`].
+pub const fn table_len(groups: &[Group]) -> usize {
+    let (mut n, mut g) = (0, 0);
+    while g < groups.len() {
+        n += groups[g].len();
+        g += 1;
+    }
+    n
+}
+
+/// Lays the groups out one after another, in value-reference order; `N` is their
+/// [`table_len`].
+pub const fn concat_tables<const N: usize>(groups: &[Group]) -> [Var; N] {
+    let mut out = [Var::output(""); N];
+    let (mut n, mut g) = (0, 0);
+    while g < groups.len() {
+        let mut i = 0;
+        while i < groups[g].len() {
+            out[n] = groups[g].get(i);
+            n += 1;
+            i += 1;
+        }
+        g += 1;
+    }
+    assert!(n == N, "N is not the table_len of the groups");
+    out
+}
+
+/// Finds a variable's value reference by name; for models reading their own table. In a
+/// `const` a name not in the table is a compile error.
 pub const fn vr_of(table: &[Var], name: &str) -> u32 {
     let mut i = 0;
     while i < table.len() {
@@ -221,6 +278,34 @@ pub const fn vr_of(table: &[Var], name: &str) -> u32 {
         i += 1;
     }
     panic!("variable not in table")
+}
+
+/// The value references of `names`, in their order: a triad (`["f_x", "f_y", "f_z"]`) or any
+/// group a model reads together. In a `const` a name not in the table is a compile error.
+pub const fn vrs_of<const N: usize>(table: &[Var], names: [&str; N]) -> [u32; N] {
+    let mut out = [0; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = vr_of(table, names[i]);
+        i += 1;
+    }
+    out
+}
+
+/// The first value reference of a run: `names` must follow each other in the table in this
+/// order (in a `const`, a compile error if they do not), so that [`crate::Values::real_run`]
+/// and [`crate::Values::set_real_run`] reach them all from it.
+pub const fn run_of<const N: usize>(table: &[Var], names: [&str; N]) -> u32 {
+    let vrs = vrs_of(table, names);
+    let mut i = 1;
+    while i < N {
+        assert!(
+            vrs[i] == vrs[0] + i as u32,
+            "variables not consecutive in the table"
+        );
+        i += 1;
+    }
+    vrs[0]
 }
 
 const fn const_str_eq(a: &str, b: &str) -> bool {
