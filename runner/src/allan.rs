@@ -36,7 +36,7 @@ use crate::report::allan::{PLOT_FILE, duration_words, figure, rate_words};
 use crate::report::page::human;
 use crate::results::allan::{Analysis, Axis, Sensor};
 use crate::scenario::builtin::shipped_fmus;
-use crate::scenario::{Flight, FlyScenario, ParamSpec, ParamValue};
+use crate::scenario::{Flight, FlyScenario, ParamSpec, ParamValue, Set};
 
 /// The defaults: a 6-h record at 100 Hz, ten cluster times a decade.
 pub const DEFAULT_DURATION: f64 = 21_600.0;
@@ -61,7 +61,7 @@ pub struct Setup {
     /// Cluster times a decade.
     pub per_decade: usize,
     /// `FMU.NAME=VALUE`, after everything else (the custom grade's parameters, the site).
-    pub sets: Vec<String>,
+    pub sets: Vec<Set>,
     /// Searched first for the shipped FMUs (`--fmu-dir`).
     pub fmu_dir: Option<PathBuf>,
 }
@@ -268,7 +268,7 @@ pub fn default_dir(setup: &Setup) -> PathBuf {
 /// a record that stops (an FMU's error) writes nothing.
 pub fn allan(setup: &Setup, dir: &Path, progress: bool) -> Result<Written> {
     setup.samples()?;
-    let mut flight = setup.scenario().prepare()?;
+    let mut flight = Flight::prepare(&setup.scenario())?;
     let grade = flight.grade.clone();
     let seed = flight.seed;
     let existed = dir.exists();

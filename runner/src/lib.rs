@@ -5,25 +5,33 @@
 //!
 //! The modules, from the top of the arrows down (each imports only those below it):
 //!
-//! - [`cli`]: the clap definitions and what each subcommand does with its arguments;
+//! - [`cli`]: the clap definitions and what each subcommand does with its arguments (a
+//!   `--set` is parsed there, once, into a [`scenario::Set`]);
 //! - [`fly`], [`batch`]: flying a scenario once, or N times; [`allan`]: a stationary IMU's
 //!   Allan deviation;
 //! - [`report`]: the figures and pages of their [`results`];
-//! - [`scenario`], [`ssp`]: what is flown, from a built-in name, a TOML file or an SSP
-//!   (both readers build [`scenario::spec`]'s types); [`run`]: `schuler run`'s text system;
-//! - [`info`], [`package`] (FMU export), [`install`], over the engine, the [`cosim`] crate;
-//! - leaves: [`console`] (logger, progress), [`csv`], [`markup`], [`files`], [`stats`],
-//!   [`places`] (where the shipped FMUs and scenario files are found).
+//! - [`load`]: what is flown, from a built-in name, a TOML file or an SSP: it picks the reader;
+//! - [`ssp`]: the SSP reader and writer, over [`scenario`] (it builds [`scenario::spec`]'s
+//!   types, and exports a prepared [`scenario::Flight`]);
+//! - [`scenario`]: the built-in scenarios, the TOML reader, and a scenario prepared into a
+//!   flight; [`run`]: `schuler run`'s text system;
+//! - [`info`], [`package`] (FMU export, the shipped FMUs, FMUs in a zip), [`install`], over
+//!   the engine, the [`cosim`] crate;
+//! - leaves: [`contract`] (the instances and variables the app relies on), [`console`]
+//!   (logger, progress), [`csv`], [`markup`], [`files`], [`stats`], [`places`] (where the
+//!   shipped FMUs and scenario files are found).
 
 pub mod allan;
 pub mod batch;
 pub mod cli;
 pub mod console;
+pub mod contract;
 pub mod csv;
 pub mod files;
 pub mod fly;
 pub mod info;
 pub mod install;
+pub mod load;
 pub mod markup;
 pub mod package;
 pub mod places;

@@ -6,10 +6,20 @@
 //! The binaries are those cargo built next to this executable, or those of one folder
 //! (`--lib-dir`): the portable ones of `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`.
 //! A library with FMI 3.0 exports is packaged a second time as FMI 3.0, into `<out>/fmi3/`.
+//!
+//! The shipped FMUs a flight opens come from here too: found in the first of the places that
+//! has them ([`crate::places`]), exported afresh into the build's folder when absent or stale
+//! ([`find_shipped`], [`shipped_fmu_as`]); and an FMU stored in a zip archive (an SSP's
+//! `resources/x.fmu`) is opened through a temporary copy ([`open_archived`]). Knows the engine's
+//! archive side and the places; not scenarios.
 
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, anyhow, bail};
+use cosim::{FmiVersion, Fmu};
+
+use crate::places::{self, Place};
 use cosim::archive::{
     Contents, binary_entry, binary_entry_fmi3, built_library, generated_documentation,
     generated_model_description, generated_model_description_fmi3, write_archive,
@@ -118,4 +128,117 @@ pub fn export_all(
         }
     }
     Ok(written)
+}
+
+/// The shipped FMU `id` of an FMI version (`<id>.fmu`, or `fmi3/<id>.fmu`) from the first of
+/// `places` that has it ([`crate::places`]); in the cargo build's folder it is exported when
+/// absent or stale ([`shipped_fmu_as`]).
+pub fn find_shipped(fmi: FmiVersion, id: &str, places: &[Place]) -> Result<PathBuf> {
+    let file = match fmi {
+        FmiVersion::V2 => format!("{id}.fmu"),
+        FmiVersion::V3 => format!("fmi3/{id}.fmu"),
+    };
+    places::find_fmu(&file, places, |dir| {
+        let there = dir.join(&file).is_file();
+        (there || find_library(id).is_ok()).then(|| shipped_fmu_as(fmi, id, dir))
+    })
+}
+
+/// True when the FMU holds exactly this library as its binary.
+fn holds_library(fmu: &Path, id: &str, library: &Path, fmi: FmiVersion) -> bool {
+    let check = || -> Result<bool> {
+        let lib_len = std::fs::metadata(library)?.len();
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu)?)?;
+        let name = match fmi {
+            FmiVersion::V2 => cosim::archive::binary_entry(id)?,
+            FmiVersion::V3 => cosim::archive::binary_entry_fmi3(id)?,
+        };
+        let mut entry = zip.by_name(&name)?;
+        if entry.size() != lib_len {
+            return Ok(false);
+        }
+        let mut packed = Vec::with_capacity(lib_len as usize);
+        std::io::Read::read_to_end(&mut entry, &mut packed)?;
+        Ok(packed == std::fs::read(library)?)
+    };
+    check().unwrap_or(false)
+}
+
+/// The exported FMU of a shipped identifier in `dir`, exported first when it is absent or
+/// does not hold the library built next to this executable (older, or another profile's).
+/// The export goes to a private folder and is moved into place, so that concurrent runs never
+/// see half a file.
+pub fn shipped_fmu(id: &str, dir: &Path) -> Result<PathBuf> {
+    shipped_fmu_as(FmiVersion::V2, id, dir)
+}
+
+/// [`shipped_fmu`] of an FMI version: FMI 2.0 `dir/<id>.fmu`, FMI 3.0 `dir/fmi3/<id>.fmu`
+/// (where `schuler export` writes them).
+pub fn shipped_fmu_as(fmi: FmiVersion, id: &str, dir: &Path) -> Result<PathBuf> {
+    let path = match fmi {
+        FmiVersion::V2 => dir.join(format!("{id}.fmu")),
+        FmiVersion::V3 => dir.join("fmi3").join(format!("{id}.fmu")),
+    };
+    let library = match find_library(id) {
+        Ok(l) => l,
+        Err(_) if path.is_file() => return Ok(path),
+        Err(e) => return Err(e),
+    };
+    if path.is_file() && holds_library(&path, id, &library, fmi) {
+        return Ok(path);
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let tmp = tempfile::Builder::new()
+        .prefix(".export-")
+        .tempdir_in(dir)
+        .with_context(|| format!("cannot write in {}", dir.display()))?;
+    let made = match fmi {
+        FmiVersion::V2 => export(id, tmp.path())?,
+        FmiVersion::V3 => export_fmi3_from(id, None, tmp.path())?,
+    }
+    .ok_or_else(|| anyhow!("{} exports no FMI {fmi} FMU", library.display()))?;
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create {}", parent.display()))?;
+    }
+    std::fs::rename(&made, &path)
+        .with_context(|| format!("cannot move {} into place", path.display()))?;
+    Ok(path)
+}
+
+/// A zip archive (an SSP), opened for reading.
+pub fn open_zip(path: &Path) -> Result<zip::ZipArchive<std::fs::File>> {
+    let file =
+        std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
+    zip::ZipArchive::new(file)
+        .map_err(|e| anyhow!("{}: not an SSP (not a zip archive: {e})", path.display()))
+}
+
+/// The bytes of `entry` of a zip archive.
+pub fn read_entry(zip: &mut zip::ZipArchive<std::fs::File>, entry: &str) -> Result<Vec<u8>> {
+    let mut e = zip
+        .by_name(entry)
+        .map_err(|_| anyhow!("the archive has no {entry}"))?;
+    let mut bytes = Vec::new();
+    e.read_to_end(&mut bytes)
+        .with_context(|| format!("cannot read {entry}"))?;
+    Ok(bytes)
+}
+
+/// Opens the FMU stored as `entry` of the SSP `archive` (through a temporary copy).
+pub fn open_archived(archive: &Path, entry: &str) -> Result<Fmu> {
+    let label = format!("{}/{entry}", archive.display());
+    let bytes = read_entry(&mut open_zip(archive)?, entry)
+        .with_context(|| archive.display().to_string())?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix("schuler-ssp-")
+        .suffix(".fmu")
+        .tempfile()?;
+    tmp.write_all(&bytes)?;
+    tmp.flush()?;
+    Fmu::open(tmp.path()).map_err(|e| match e.kind() {
+        // Name the entry, not the temporary copy.
+        cosim::ErrorKind::Archive { source, .. } => anyhow!("{label}: {source}"),
+        _ => anyhow!("{label}: {e}"),
+    })
 }

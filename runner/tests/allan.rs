@@ -9,7 +9,7 @@ use common::{fmu, schuler, stderr};
 use cosim::Value;
 use runner::allan::{Setup, analyse, record};
 use runner::results::allan::Axis;
-use runner::scenario::FmuSource;
+use runner::scenario::{Flight, FmuSource};
 use schuler_nav::allan::{Point, Reading, theory};
 use serde_json::Value as Json;
 
@@ -34,7 +34,7 @@ fn mean_ratios(
         seed: 0,
         duration: DURATION,
         step: STEP,
-        sets: sets.iter().map(|s| s.to_string()).collect(),
+        sets: sets.iter().map(|s| s.parse().unwrap()).collect(),
         ..Setup::default()
     };
     assert_eq!(setup.samples().unwrap(), 216_000);
@@ -43,7 +43,7 @@ fn mean_ratios(
     scenario.fmus = ["truth", "ins"]
         .map(|id| (id.to_owned(), FmuSource::File(fmu(id).into()), None))
         .into();
-    let mut flight = scenario.prepare().unwrap();
+    let mut flight = Flight::prepare(&scenario).unwrap();
     let at = flight
         .system
         .parameters

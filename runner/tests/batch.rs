@@ -13,7 +13,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use cosim::{Master, Value, VarRef};
-use runner::scenario::{self, FlyScenario};
+use runner::scenario::{self, Flight, FlyScenario};
 use serde_json::Value as Json;
 
 fn ok(args: &[&str], cwd: &Path) -> String {
@@ -543,7 +543,7 @@ fn fly_seeds(file: &Path, runs: u64, names: &[&str]) -> (Vec<f64>, Vec<Vec<Vec<f
         seed: Some(0),
         ..Default::default()
     });
-    let mut flight = s.prepare().unwrap();
+    let mut flight = Flight::prepare(&s).unwrap();
     flight.system.record = Some(names.iter().map(|n| VarRef::parse(n).unwrap()).collect());
     let at = flight
         .system

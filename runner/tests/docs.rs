@@ -9,7 +9,9 @@ use common::{fmu, schuler, stderr};
 use std::path::{Path, PathBuf};
 
 use cosim::Value;
-use runner::scenario::{CONNECTION_KEYS, FlyScenario, FmuSource, Overrides, TEMPLATE, TOP_KEYS};
+use runner::scenario::{
+    CONNECTION_KEYS, Flight, FlyScenario, FmuSource, Overrides, TEMPLATE, TOP_KEYS,
+};
 
 fn doc(name: &str) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -181,7 +183,7 @@ fn the_mission_examples_fly() {
             output_interval: Some(10.0),
             ..Overrides::default()
         });
-        let flight = s.prepare().unwrap_or_else(|e| panic!("example {i}: {e:#}"));
+        let flight = Flight::prepare(&s).unwrap_or_else(|e| panic!("example {i}: {e:#}"));
         let flown = runner::fly::fly(&flight, &dir.join("out"), false).unwrap();
         let sum = &flown.summary;
         assert!(sum.completed, "example {i}: {:?}", sum.error);

@@ -8,7 +8,7 @@ use common::{fmu, fmu3, schuler, stderr};
 use std::path::{Path, PathBuf};
 
 use runner::report::{AIDED_PLOT_FILES, MOTION_PLOT_FILES, PLOT_FILES};
-use runner::scenario::{self, FlyScenario, FmuSource, Overrides};
+use runner::scenario::{self, Flight, FlyScenario, FmuSource, Overrides};
 use serde_json::Value;
 
 /// A scenario file over the test's FMUs, with more TOML after the `[fmus]` table.
@@ -537,7 +537,7 @@ fn the_example_scenarios_fly() {
             output_interval: Some(10.0),
             ..Overrides::default()
         });
-        let flight = s.prepare().unwrap();
+        let flight = Flight::prepare(&s).unwrap();
         let flown = runner::fly::fly(&flight, &tmp.path().join(&flight.name), false).unwrap();
         let sum = &flown.summary;
         assert!(sum.completed, "{}: {:?}", file.display(), sum.error);

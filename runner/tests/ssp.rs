@@ -8,7 +8,7 @@ use std::process::{Command, Output};
 use std::sync::OnceLock;
 
 use cosim::{Algorithm, Kind, Master, Options};
-use runner::scenario::{FlyScenario, FmuSource, ParamValue};
+use runner::scenario::{FmuSource, ParamValue};
 use serde_json::Value;
 
 const STATE: [&str; 9] = [
@@ -98,7 +98,7 @@ fn the_archive_holds_the_ssd_at_its_root_and_the_fmus_under_resources() {
 
 #[test]
 fn the_ssd_reads_back_as_the_default_flight() {
-    let s = FlyScenario::load(&ssp_file().to_string_lossy()).unwrap();
+    let s = runner::load::scenario(&ssp_file().to_string_lossy()).unwrap();
     assert_eq!(s.name, "flight");
     assert!(
         s.description
@@ -164,7 +164,7 @@ fn the_ssd_reads_back_as_the_default_flight() {
 
 #[test]
 fn the_bound_initial_state_is_exactly_the_truths_at_t0() {
-    let s = FlyScenario::load(&ssp_file().to_string_lossy()).unwrap();
+    let s = runner::load::scenario(&ssp_file().to_string_lossy()).unwrap();
     let bound = |var: &str| match s
         .parameters
         .iter()

@@ -91,9 +91,11 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 
 use crate::console::Progress;
+use crate::load;
+use crate::package;
 use crate::results::batch::{Results, RunRecord, Setup};
-use crate::scenario::{DEFAULT_STEP, FlyScenario, FmuSource, Overrides, find_shipped};
-use cosim::{Algorithm, Master};
+use crate::scenario::{DEFAULT_STEP, FmuSource, Overrides};
+use cosim::Master;
 
 use journal::{JOURNAL, JournalHeader, JournalWriter, read_journal};
 use output::write_results;
@@ -118,21 +120,14 @@ pub struct Plan {
     pub threads: Option<usize>,
     /// The batch seed S.
     pub seed: u32,
-    pub imu: Option<String>,
     /// Output folder; `None`: `out/batch-<scenario>-<grade>-seed<S>` (`-gnss` when aided).
     pub out: Option<PathBuf>,
     /// `K/M`, as given.
     pub shard: Option<String>,
     pub resume: bool,
-    pub step: Option<f64>,
-    pub stop_time: Option<f64>,
-    pub output_interval: Option<f64>,
-    pub algorithm: Option<Algorithm>,
-    /// `--aiding`, `--set`.
-    pub aiding: Option<String>,
-    pub sets: Vec<String>,
-    /// `--fmu-dir`: the first place the shipped FMUs are looked for.
-    pub fmu_dir: Option<PathBuf>,
+    /// What the command line sets over the scenario (`--imu`, the grid, the algorithm,
+    /// `--aiding`, `--set`, `--fmu-dir`); its INS seed is not used: every run has its own.
+    pub overrides: Overrides,
     /// Whether to draw the progress line.
     pub progress: bool,
 }
@@ -152,25 +147,20 @@ pub fn batch(a: &Plan) -> Result<Outcome> {
     let shard = a.shard.as_deref().map(parse_shard).transpose()?;
     let (k, m) = shard.unwrap_or((0, 1));
 
-    let mut scenario = FlyScenario::load(&a.scenario)?;
-    let step = a
+    let mut scenario = load::scenario(&a.scenario)?;
+    let o = &a.overrides;
+    let step = o
         .step
         .or(scenario.step.as_ref().map(|s| s.0))
         .unwrap_or(DEFAULT_STEP);
-    let output_interval = a
+    let output_interval = o
         .output_interval
         .or(scenario.output_interval.as_ref().map(|s| s.0))
         .unwrap_or_else(|| ((DEFAULT_OUTPUT_INTERVAL / step) - 1e-9).ceil().max(1.0) * step);
     scenario.apply(&Overrides {
-        imu: a.imu.clone(),
         seed: Some(0),
-        step: a.step,
-        stop_time: a.stop_time,
         output_interval: Some(output_interval),
-        algorithm: a.algorithm,
-        aiding: a.aiding.clone(),
-        sets: a.sets.clone(),
-        fmu_dir: a.fmu_dir.clone(),
+        ..o.clone()
     });
     // The shipped FMUs are checked against the built libraries (and exported if stale) once,
     // here; the workers open the files.
@@ -179,9 +169,9 @@ pub fn batch(a: &Plan) -> Result<Outcome> {
         if let FmuSource::Shipped(id) = source {
             let places = match &mut places {
                 Some(p) => p,
-                None => places.insert(crate::places::fmu_places(a.fmu_dir.as_deref())?),
+                None => places.insert(crate::places::fmu_places(o.fmu_dir.as_deref())?),
             };
-            let path = find_shipped(cosim::FmiVersion::V2, id, places)
+            let path = package::find_shipped(cosim::FmiVersion::V2, id, places)
                 .with_context(|| format!("FMU {instance}"))?;
             *source = FmuSource::File(path);
         }

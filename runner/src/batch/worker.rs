@@ -2,7 +2,8 @@
 //! run's INS seed set, the errors and σ recorded at every output time. A failed run is a
 //! record with its message (the FMUs' log lines of the run included), never an error.
 //!
-//! Knows the engine, the scenario side and [`crate::results::batch`]; not files or threads.
+//! Knows the engine, the scenario side, the flight contract ([`crate::contract`]: which
+//! outputs, found once) and [`crate::results::batch`]; not files or threads.
 
 use std::fmt::Write as _;
 
@@ -10,7 +11,10 @@ use anyhow::{Result, anyhow, bail};
 use schuler_nav::error::position_error;
 
 use crate::console;
-use crate::results::aided::{COVARIANCE_OUTPUTS, position_nees};
+use crate::contract::{
+    COVARIANCE_OUTPUTS, Columns, GNSS, INS, INS_POSITION, SEED, SIGMA, TRUTH_POSITION,
+};
+use crate::results::aided::position_nees;
 use crate::results::batch::{RunRecord, RunRow, Track};
 use crate::scenario::{Flight, FlyScenario};
 use cosim::{ErrorKind, Master, Value, VarRef};
@@ -18,22 +22,12 @@ use cosim::{ErrorKind, Master, Value, VarRef};
 /// The runs whose ground tracks are kept for the plots: runs 0 … TRACKS − 1 (when completed).
 pub const TRACKS: u64 = 5;
 
-/// What a batch records: the truth's and the INS's position, and the INS's predicted σ.
-const POSITION: [&str; 6] = [
-    "truth.lat",
-    "truth.lon",
-    "truth.alt",
-    "ins.lat",
-    "ins.lon",
-    "ins.alt",
-];
-const SIGMA: [&str; 3] = ["ins.sigma_north", "ins.sigma_east", "ins.sigma_down"];
-/// With GNSS aiding, the rest of the filter's position covariance, for the NEES.
-const COV: [&str; 3] = COVARIANCE_OUTPUTS;
-
 /// A worker's own flight: FMUs opened on its thread, recording what the batch needs.
 pub(crate) struct Worker {
     pub(crate) flight: Flight,
+    /// Where the contract's variables are among the recorded outputs: the truth's and the
+    /// INS's position, then (when recorded) the σ, then (with GNSS aiding) the covariance.
+    columns: Columns,
     /// Where `ins.seed` is in the system's parameters.
     seed_at: usize,
     /// Where `gnss.seed` is, when a GNSS receiver flies too: it gets the run's seed as well
@@ -45,46 +39,48 @@ pub(crate) struct Worker {
 
 impl Worker {
     pub(crate) fn new(scenario: &FlyScenario) -> Result<Worker> {
-        let mut flight = scenario.prepare()?;
+        let mut flight = Flight::prepare(scenario)?;
         let outputs: Vec<String> = flight
             .system
             .record
             .as_ref()
             .map(|r| r.iter().map(|v| v.to_string()).collect())
             .unwrap_or_default();
-        for name in POSITION {
-            if !outputs.iter().any(|o| o == name) {
-                bail!("batch needs the output {name}");
-            }
-        }
-        let has_sigma = SIGMA.iter().all(|s| outputs.iter().any(|o| o == s));
-        let mut record: Vec<VarRef> = POSITION
+        let found = Columns::find(&outputs, "batch")?;
+        let has_sigma = found.sigma().is_some();
+        let mut record: Vec<VarRef> = TRUTH_POSITION
             .iter()
+            .chain(&INS_POSITION)
             .map(|r| VarRef::parse(r).expect("instance.variable"))
             .collect();
         if has_sigma {
             record.extend(SIGMA.iter().map(|r| VarRef::parse(r).expect("ok")));
         }
-        let has_nees = has_sigma
-            && flight.gnss_aiding().is_some()
-            && COV.iter().all(|s| outputs.iter().any(|o| o == s));
+        let has_nees = has_sigma && flight.gnss.is_some() && found.covariance.is_some();
         if has_nees {
-            record.extend(COV.iter().map(|r| VarRef::parse(r).expect("ok")));
+            record.extend(
+                COVARIANCE_OUTPUTS
+                    .iter()
+                    .map(|r| VarRef::parse(r).expect("ok")),
+            );
         }
+        let names: Vec<String> = record.iter().map(VarRef::to_string).collect();
+        let columns = Columns::find(&names, "batch")?;
         flight.system.record = Some(record);
         let seed_at = flight
             .system
             .parameters
             .iter()
-            .rposition(|(r, _)| r.fmu == "ins" && r.var == "seed")
+            .rposition(|(r, _)| r.fmu == INS && r.var == SEED)
             .ok_or_else(|| anyhow!("the batch sets ins.seed, which the scenario lacks"))?;
         let gnss_seed_at = flight
             .system
             .parameters
             .iter()
-            .rposition(|(r, _)| r.fmu == "gnss" && r.var == "seed");
+            .rposition(|(r, _)| r.fmu == GNSS && r.var == SEED);
         Ok(Worker {
             flight,
+            columns,
             seed_at,
             gnss_seed_at,
             has_sigma,
@@ -126,6 +122,9 @@ impl Worker {
     pub(crate) fn run(&mut self, run: u64, seed: i32, times: &[f64]) -> RunRecord {
         self.set_seed(seed);
         let (has_sigma, has_nees) = (self.has_sigma, self.has_nees);
+        let c = self.columns;
+        let sigma = c.sigma().unwrap_or_default();
+        let cov = c.covariance.unwrap_or_default();
         let mut errors: Vec<[f64; 7]> = Vec::with_capacity(times.len());
         let mut track = (run < TRACKS).then(|| Track {
             run,
@@ -144,12 +143,8 @@ impl Worker {
                         Value::Real(x) => x,
                         _ => f64::NAN,
                     };
-                    let e = position_error([x(0), x(1), x(2)], [x(3), x(4), x(5)]);
-                    let s = if has_sigma {
-                        [x(6), x(7), x(8)]
-                    } else {
-                        [0.0; 3]
-                    };
+                    let e = position_error(c.truth.map(x), c.ins.map(x));
+                    let s = if has_sigma { sigma.map(x) } else { [0.0; 3] };
                     if problem.is_none() {
                         if errors.len() >= times.len() || times[errors.len()] != t {
                             problem = Some(format!("output time {t} is not on the batch's grid"));
@@ -158,15 +153,16 @@ impl Worker {
                         }
                     }
                     let nees = if has_nees {
-                        let c = [s[0] * s[0], s[1] * s[1], s[2] * s[2], x(9), x(10), x(11)];
+                        let [ne, nd, ed] = cov.map(x);
+                        let c = [s[0] * s[0], s[1] * s[1], s[2] * s[2], ne, nd, ed];
                         position_nees([e[0], e[1], e[2]], c)
                     } else {
                         f64::NAN
                     };
                     errors.push([e[0], e[1], e[2], s[0], s[1], s[2], nees]);
                     if let Some(tr) = &mut track {
-                        tr.truth.push([x(0), x(1)]);
-                        tr.ins.push([x(3), x(4)]);
+                        tr.truth.push([x(c.truth[0]), x(c.truth[1])]);
+                        tr.ins.push([x(c.ins[0]), x(c.ins[1])]);
                     }
                     if e[3].is_finite() && (max_h.is_nan() || e[3] > max_h) {
                         max_h = e[3];

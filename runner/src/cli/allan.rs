@@ -8,6 +8,7 @@ use crate::allan::{
     self, DEFAULT_DURATION, DEFAULT_GRADE, DEFAULT_PER_DECADE, DEFAULT_STEP, Setup,
 };
 use crate::console;
+use crate::scenario::Set;
 
 /// `schuler allan`'s command line.
 #[derive(Debug, Clone, clap::Args)]
@@ -58,24 +59,24 @@ pub struct AllanArgs {
 }
 
 impl AllanArgs {
-    /// What the library records and analyses.
-    pub fn setup(&self) -> Setup {
-        Setup {
+    /// What the library records and analyses; each `--set` parsed here, once.
+    pub fn setup(&self) -> Result<Setup> {
+        Ok(Setup {
             imu: self.imu.clone(),
             seed: self.seed,
             duration: self.duration,
             step: self.step,
             per_decade: self.per_decade,
-            sets: self.sets.clone(),
+            sets: Set::parse_all(&self.sets)?,
             fmu_dir: self.fmu_dir.clone(),
-        }
+        })
     }
 }
 
 /// `schuler allan`: records, writes, prints N, B, K unless quiet.
 pub fn allan(a: AllanArgs) -> Result<()> {
     console::install_logger(false);
-    let setup = a.setup();
+    let setup = a.setup()?;
     let dir = a.out.clone().unwrap_or_else(|| allan::default_dir(&setup));
     let written = allan::allan(&setup, &dir, console::progress_wanted(a.quiet))?;
     if !a.quiet {

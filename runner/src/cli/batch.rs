@@ -53,26 +53,19 @@ pub struct BatchArgs {
 }
 
 impl BatchArgs {
-    /// What the library runs.
-    pub fn plan(&self) -> Plan {
-        Plan {
+    /// What the library runs; each `--set` parsed here, once.
+    pub fn plan(&self) -> Result<Plan> {
+        Ok(Plan {
             scenario: self.scenario.clone(),
             runs: self.runs,
             threads: self.threads,
             seed: self.seed,
-            imu: self.imu.imu.clone(),
             out: self.out.clone(),
             shard: self.shard.clone(),
             resume: self.resume,
-            step: self.run.step,
-            stop_time: self.run.stop_time,
-            output_interval: self.run.output_interval,
-            algorithm: self.run.algorithm,
-            aiding: self.run.aiding.clone(),
-            sets: self.run.sets.clone(),
-            fmu_dir: self.run.fmu_dir.clone(),
+            overrides: self.run.overrides(&self.imu, None)?,
             progress: console::progress_wanted(self.run.quiet),
-        }
+        })
     }
 }
 
@@ -108,7 +101,7 @@ fn say_replaced(o: &batch::Outcome) {
 /// error (after the files are written).
 pub fn batch(a: BatchArgs) -> Result<()> {
     console::install_logger(false);
-    let o = batch::batch(&a.plan())?;
+    let o = batch::batch(&a.plan()?)?;
     say_replaced(&o);
     if !a.run.quiet {
         print!("{}", closing_lines(&o));

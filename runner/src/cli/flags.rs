@@ -5,7 +5,9 @@
 //! (`--seed` is not among them: `fly`'s is the INS's seed, any Integer, `batch`'s the batch
 //! seed S from which every run's is drawn, 0 … 2³²−1 with a default.)
 
-use crate::scenario::Overrides;
+use anyhow::Result;
+
+use crate::scenario::{Overrides, Set};
 use cosim::Algorithm;
 
 /// `--imu`.
@@ -52,9 +54,10 @@ pub struct RunFlags {
 }
 
 impl RunFlags {
-    /// What these flags set over a scenario, with the IMU grade and the INS seed.
-    pub fn overrides(&self, imu: &ImuFlag, seed: Option<i64>) -> Overrides {
-        Overrides {
+    /// What these flags set over a scenario, with the IMU grade and the INS seed; each
+    /// `--set` parsed here, once ([`Set`]).
+    pub fn overrides(&self, imu: &ImuFlag, seed: Option<i64>) -> Result<Overrides> {
+        Ok(Overrides {
             imu: imu.imu.clone(),
             seed,
             step: self.step,
@@ -62,8 +65,8 @@ impl RunFlags {
             output_interval: self.output_interval,
             algorithm: self.algorithm,
             aiding: self.aiding.clone(),
-            sets: self.sets.clone(),
+            sets: Set::parse_all(&self.sets)?,
             fmu_dir: self.fmu_dir.clone(),
-        }
+        })
     }
 }

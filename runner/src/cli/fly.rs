@@ -8,7 +8,8 @@ use cosim::FmiVersion;
 use crate::cli::flags::{ImuFlag, RunFlags};
 use crate::console;
 use crate::fly;
-use crate::scenario::{BUILT_IN, FlyScenario, TEMPLATE};
+use crate::load;
+use crate::scenario::{BUILT_IN, Flight, FlyScenario, TEMPLATE};
 
 /// `schuler fly`'s command line.
 #[derive(Debug, Clone, clap::Args)]
@@ -46,9 +47,9 @@ pub struct FlyArgs {
 /// error (after its files are written).
 pub fn fly(a: FlyArgs) -> Result<()> {
     console::install_logger(false);
-    let mut s = FlyScenario::load(&a.scenario)?;
-    s.apply(&a.run.overrides(&a.imu, a.seed));
-    let flight = s.prepare_as(a.fmi)?;
+    let mut s = load::scenario(&a.scenario)?;
+    s.apply(&a.run.overrides(&a.imu, a.seed)?);
+    let flight = Flight::prepare_as(&s, a.fmi)?;
     let dir = a.out.unwrap_or_else(|| fly::default_dir(&flight));
     let quiet = a.run.quiet;
     let flown = fly::fly(&flight, &dir, console::progress_wanted(quiet))?;

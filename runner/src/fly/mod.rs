@@ -21,8 +21,9 @@
 //! results whole, and nothing in the folder claims to describe a run it does not.
 //!
 //! The result types are in [`crate::results::flight`], the figures and the page in
-//! [`crate::report::flight`]. This module knows the engine, the prepared [`Flight`] and
-//! those two; not the command line, nor how a scenario was read.
+//! [`crate::report::flight`]. This module knows the engine, the prepared [`Flight`], the
+//! flight contract's columns ([`crate::contract::Columns`]) and those two; not the command
+//! line, nor how a scenario was read.
 
 use std::fmt::Write as _;
 use std::io::Write;
@@ -33,11 +34,12 @@ use anyhow::{Context, Result, anyhow};
 use schuler_nav::error::{NM, position_error};
 
 use crate::console::Progress;
+use crate::contract::{Columns, MOTION_DRAWN};
 use crate::csv;
 use crate::files::OutputLock;
 use crate::report;
 use crate::report::page::{human, north_east_down};
-use crate::results::aided::{AidedScore, COVARIANCE_OUTPUTS};
+use crate::results::aided::AidedScore;
 use crate::results::flight::schuler_period;
 use crate::results::flight::{
     Column, ERROR_COLUMNS, ERROR_UNIT, Failure, Recorded, SETUP_KEYS, Summary,
@@ -66,7 +68,7 @@ pub struct Flown {
 /// that runs of another scenario, grade or seed never replace each other's results.
 pub fn default_dir(flight: &Flight) -> PathBuf {
     let mut name = format!("{}-{}-seed{}", flight.name, flight.grade, flight.seed);
-    if flight.gnss_aiding().is_some() {
+    if flight.gnss.is_some() {
         name.push_str("-gnss");
     }
     PathBuf::from("out").join(name)
@@ -75,7 +77,7 @@ pub fn default_dir(flight: &Flight) -> PathBuf {
 /// The parameters the figures draw, as set or else as the FMU's start values.
 fn drawn_parameters(flight: &Flight) -> Vec<(String, f64)> {
     let system = &flight.system;
-    ["motion.leg_min", "motion.leg_max"]
+    MOTION_DRAWN
         .iter()
         .filter_map(|name| {
             let r = cosim::VarRef::parse(name).ok()?;
@@ -137,34 +139,13 @@ fn fly_locked(
 ) -> Result<Flown> {
     let dir = lock.dir();
     let columns: Vec<String> = master.columns().to_vec();
-    let index = |name: &str| -> Result<usize> {
-        columns
-            .iter()
-            .position(|c| c == name)
-            .ok_or_else(|| anyhow!("fly needs the output {name}"))
-    };
-    let truth = [
-        index("truth.lat")?,
-        index("truth.lon")?,
-        index("truth.alt")?,
-    ];
-    let ins = [index("ins.lat")?, index("ins.lon")?, index("ins.alt")?];
-    let sigma: Vec<Option<usize>> = ["ins.sigma_north", "ins.sigma_east", "ins.sigma_down"]
-        .iter()
-        .map(|n| index(n).ok())
-        .collect();
-
+    let at = Columns::find(&columns, "fly")?;
+    let (truth, ins, sigma) = (at.truth, at.ins, at.sigma);
     let mut aided = flight
-        .gnss_aiding()
-        .map(|(outages, dof)| AidedScore::new(outages, dof));
-    let filter: Option<Vec<usize>> = aided.as_ref().and_then(|_| {
-        let sigma = sigma.iter().copied().collect::<Option<Vec<usize>>>()?;
-        let rest = COVARIANCE_OUTPUTS
-            .iter()
-            .chain(&["ins.nis"])
-            .map(|n| index(n).ok());
-        sigma.into_iter().map(Some).chain(rest).collect()
-    });
+        .gnss
+        .as_ref()
+        .map(|g| AidedScore::new(g.outages.clone(), g.dof));
+    let filter = aided.as_ref().and_then(|_| at.filter());
 
     // Everything is written aside, the trajectory as it is computed.
     let mut staging = lock.staging()?;

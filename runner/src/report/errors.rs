@@ -4,11 +4,12 @@
 //!
 //! The navigation errors are vectors in the truth's NED ([`schuler_nav::error`]); over a pole
 //! their north and east reverse with the frame, and the lines break there
-//! ([`track::frame_turns`]).
+//! ([`track::frame_turns`]). The GNSS outages are shaded on them (and on the bias estimates
+//! of [`crate::report::flight`]) where the receiver's `gnss.valid` is false ([`outage_bands`]).
 
 use schuler_nav::error::{attitude_error, velocity_error};
 
-use crate::report::flight::outage_bands;
+use crate::contract::{GNSS_FIX_COUNT, GNSS_VALID};
 use crate::report::plot::{Band, Figure, Line, PALETTE, Panel};
 use crate::report::track::{broken, frame_turns};
 use crate::results::flight::Recorded;
@@ -37,6 +38,36 @@ fn named(prefix: &str, suffixes: [&str; 3]) -> [String; 3] {
 fn sigma_column(r: &Recorded, name: &str) -> Option<Vec<f64>> {
     r.column(name)
         .filter(|s| s.iter().any(|x| x.is_finite() && *x > 0.0))
+}
+
+/// The outages as bands over `[lo, hi]`, one per outage: where `gnss.valid` is false after
+/// the first fix.
+pub(crate) fn outage_bands(r: &Recorded, t: &[f64], lo: f64, hi: f64) -> Vec<Band> {
+    let (Some(valid), Some(count)) = (r.column(GNSS_VALID), r.column(GNSS_FIX_COUNT)) else {
+        return Vec::new();
+    };
+    let out: Vec<bool> = valid
+        .iter()
+        .zip(&count)
+        .map(|(v, c)| *v == 0.0 && *c > 0.0)
+        .collect();
+    let mut bands = Vec::new();
+    let mut k = 0;
+    while k < out.len() {
+        if !out[k] {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < out.len() && out[k] {
+            k += 1;
+        }
+        let x = t[start..k].to_vec();
+        let n = x.len();
+        let label = if bands.is_empty() { "GNSS outage" } else { "" };
+        bands.push(Band::new(label, x, vec![lo; n], vec![hi; n]).color(PALETTE[3], 0.15));
+    }
+    bands
 }
 
 /// One error panel: the error (gaps where the frame turned round, `breaks`) inside its

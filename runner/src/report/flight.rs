@@ -8,7 +8,7 @@ use std::fmt::Write;
 use schuler_nav::error::NM;
 
 use crate::markup::escape;
-use crate::report::errors::{navigation_figures, sensor_figures};
+use crate::report::errors::{navigation_figures, outage_bands, sensor_figures};
 use crate::report::page::{figures_html, human, north_east_down, page_head};
 use crate::report::plot::{Band, Figure, Line, PALETTE, Panel};
 use crate::report::track::map_line;
@@ -400,36 +400,6 @@ fn motion_figures(r: &Recorded, t: &[f64], out: &mut Vec<(&'static str, Figure)>
         "perceived_bank.svg",
         Figure::new("True and perceived bank; the leans shaded", time).panel(bank),
     ));
-}
-
-/// The outages as bands over `[lo, hi]`, one per outage: where `gnss.valid` is false after
-/// the first fix.
-pub(crate) fn outage_bands(r: &Recorded, t: &[f64], lo: f64, hi: f64) -> Vec<Band> {
-    let (Some(valid), Some(count)) = (r.column("gnss.valid"), r.column("gnss.fix_count")) else {
-        return Vec::new();
-    };
-    let out: Vec<bool> = valid
-        .iter()
-        .zip(&count)
-        .map(|(v, c)| *v == 0.0 && *c > 0.0)
-        .collect();
-    let mut bands = Vec::new();
-    let mut k = 0;
-    while k < out.len() {
-        if !out[k] {
-            k += 1;
-            continue;
-        }
-        let start = k;
-        while k < out.len() && out[k] {
-            k += 1;
-        }
-        let x = t[start..k].to_vec();
-        let n = x.len();
-        let label = if bands.is_empty() { "GNSS outage" } else { "" };
-        bands.push(Band::new(label, x, vec![lo; n], vec![hi; n]).color(PALETTE[3], 0.15));
-    }
-    bands
 }
 
 /// Bias estimates against the truth, and the NIS, when the INS filters GNSS fixes.

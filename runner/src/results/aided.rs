@@ -11,9 +11,6 @@ use serde_json::{Value as Json, json};
 
 use crate::results::num;
 
-/// The filter's position covariance beyond the σ outputs (`ins.sigma_north` …), m².
-pub const COVARIANCE_OUTPUTS: [&str; 3] = ["ins.cov_pos_ne", "ins.cov_pos_nd", "ins.cov_pos_ed"];
-
 /// Scores start once the filter has converged (s).
 pub const SCORE_FROM: f64 = 300.0;
 

@@ -5,6 +5,7 @@ use schuler_nav::error::NM;
 use schuler_nav::wgs84;
 use serde_json::{Value as Json, json};
 
+pub use crate::contract::TrackFit;
 use crate::results::aided::AidedScore;
 use crate::results::num;
 
@@ -87,43 +88,14 @@ impl Recorded {
     }
 }
 
-/// A recorded track's fit residual as the truth reports it (its calculated parameters
-/// [`TRACK_FIT`]): the samples minus the fitted path at their times, m.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TrackFit {
-    pub rms_horizontal: f64,
-    pub max_horizontal: f64,
-    pub rms_vertical: f64,
-    pub max_vertical: f64,
-}
-
-/// The truth's variables of a [`TrackFit`], in its order.
-pub const TRACK_FIT: [&str; 4] = [
-    "track_rms_horizontal",
-    "track_max_horizontal",
-    "track_rms_vertical",
-    "track_max_vertical",
-];
-
-impl TrackFit {
-    /// From the [`TRACK_FIT`] values; `None` when all are 0, a mission that is not a track.
-    pub fn from_values(v: [f64; 4]) -> Option<TrackFit> {
-        v.iter().any(|x| *x != 0.0).then_some(TrackFit {
-            rms_horizontal: v[0],
-            max_horizontal: v[1],
-            rms_vertical: v[2],
-            max_vertical: v[3],
-        })
-    }
-
-    pub fn to_json(&self) -> Json {
-        json!({
-            "rms_horizontal": num(self.rms_horizontal),
-            "max_horizontal": num(self.max_horizontal),
-            "rms_vertical": num(self.rms_vertical),
-            "max_vertical": num(self.max_vertical),
-        })
-    }
+/// The JSON of a recorded track's fit residual, m.
+fn track_fit_json(f: &TrackFit) -> Json {
+    json!({
+        "rms_horizontal": num(f.rms_horizontal),
+        "max_horizontal": num(f.max_horizontal),
+        "rms_vertical": num(f.rms_vertical),
+        "max_vertical": num(f.max_vertical),
+    })
 }
 
 /// What a finished or stopped flight gives: the summary (as written to `summary.json`).
@@ -245,7 +217,7 @@ impl Summary {
             j["gnss_aiding"] = a.to_json();
         }
         if let Some(t) = &self.track_fit {
-            j["track_fit_m"] = t.to_json();
+            j["track_fit_m"] = track_fit_json(t);
         }
         if self.drift_rate().is_none() {
             j["drift_rate_note"] = json!(drift_rate_note(self.end_time));

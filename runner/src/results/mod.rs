@@ -1,5 +1,6 @@
 //! What a flight and a batch give, as data: the types `fly` and `batch` fill and `report`
-//! draws. Both sides import this; it imports neither (nor the engine).
+//! draws. Both sides import this; it imports neither (nor the engine), only the flight
+//! contract's plain types ([`crate::contract`]).
 
 pub mod aided;
 pub mod allan;

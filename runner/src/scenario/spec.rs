@@ -1,5 +1,6 @@
 //! The scenario as written, before any FMU is opened: [`FlyScenario`] and its parts, the
-//! command-line [`Overrides`], the defaults, and where something was written ([`Location`]).
+//! command-line [`Overrides`] (a `--set` parsed once, into a [`Set`]), the defaults, and where
+//! something was written ([`Location`]).
 //!
 //! Both readers (the TOML one, [`crate::scenario::toml`], and the SSP one, [`crate::ssp`])
 //! build these types; this module knows neither of them, nor any file format, nor the FMUs.
@@ -8,7 +9,7 @@ use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
 
-use cosim::{Algorithm, Kind, Value, VarType};
+use cosim::{Algorithm, Kind, Value, VarRef, VarType};
 
 pub const DEFAULT_STEP: f64 = 0.01;
 pub const DEFAULT_OUTPUT_INTERVAL: f64 = 1.0;
@@ -148,9 +149,45 @@ pub struct FlyScenario {
     /// `aiding`: `none` (default) or `gnss` (truth → gnss → ins, [`crate::scenario::builtin`]).
     pub aiding: Option<(String, Option<Location>)>,
     /// `--set FMU.NAME=VALUE`, typed by the variable's type, applied after everything else.
-    pub sets: Vec<String>,
+    pub sets: Vec<Set>,
     /// `--fmu-dir`: the first place the shipped FMUs are looked for ([`crate::places`]).
     pub fmu_dir: Option<PathBuf>,
+}
+
+/// `--set FMU.NAME=VALUE`, parsed once where it is given: the variable and the text of its
+/// value, set by the variable's type ([`cosim::System::set_text`]) when the flight is
+/// prepared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Set {
+    /// `FMU.NAME`.
+    pub target: VarRef,
+    /// `VALUE`, trimmed.
+    pub text: String,
+    /// The whole argument as given, for the messages (`--set x=1: ...`).
+    pub given: String,
+}
+
+impl std::str::FromStr for Set {
+    type Err = anyhow::Error;
+
+    fn from_str(s: &str) -> Result<Set> {
+        let (target, text) = s
+            .split_once('=')
+            .ok_or_else(|| anyhow!("--set {s}: expected FMU.NAME=VALUE"))?;
+        let target = VarRef::parse(target.trim()).map_err(|e| anyhow!("--set {s}: {e}"))?;
+        Ok(Set {
+            target,
+            text: text.trim().to_owned(),
+            given: s.to_owned(),
+        })
+    }
+}
+
+impl Set {
+    /// Each of `sets` parsed, the first refusal the error.
+    pub fn parse_all(sets: &[impl AsRef<str>]) -> Result<Vec<Set>> {
+        sets.iter().map(|s| s.as_ref().parse()).collect()
+    }
 }
 
 /// What the command line sets over the scenario.
@@ -163,7 +200,7 @@ pub struct Overrides {
     pub output_interval: Option<f64>,
     pub algorithm: Option<Algorithm>,
     pub aiding: Option<String>,
-    pub sets: Vec<String>,
+    pub sets: Vec<Set>,
     pub fmu_dir: Option<PathBuf>,
 }
 
@@ -259,5 +296,18 @@ mod tests {
         assert_eq!(line_column(text, 6), (2, 1));
         assert_eq!(line_column(text, 10), (2, 4));
         assert_eq!(line_column(text, 100), (3, 2));
+    }
+
+    #[test]
+    fn a_set_is_parsed_once_into_its_variable_and_text() {
+        let s: Set = " gnss.rate = 5 Hz ".parse().unwrap();
+        assert_eq!(s.target, VarRef::new("gnss", "rate"));
+        assert_eq!((s.text.as_str(), s.given.as_str()), ("5 Hz", " gnss.rate = 5 Hz "));
+        let v: Set = "ins.x=a=b".parse().unwrap();
+        assert_eq!(v.text, "a=b");
+        let e = "gnss.rate".parse::<Set>().unwrap_err().to_string();
+        assert_eq!(e, "--set gnss.rate: expected FMU.NAME=VALUE");
+        let e = "rate=5".parse::<Set>().unwrap_err().to_string();
+        assert!(e.starts_with("--set rate=5: "), "{e}");
     }
 }

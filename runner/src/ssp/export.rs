@@ -199,7 +199,7 @@ pub fn export(out: &Path) -> Result<PathBuf> {
         .iter()
         .map(|(id, p)| (id.clone(), FmuSource::File(p.clone()), None))
         .collect();
-    let flight = scenario.prepare()?;
+    let flight = Flight::prepare(&scenario)?;
     let sources: Vec<(String, String)> = files
         .iter()
         .map(|(id, _)| (id.clone(), format!("resources/{id}.fmu")))

@@ -67,7 +67,8 @@
 //! - [`export`](mod@export): the default flight as an [`Ssd`] (`schuler export --ssp`);
 //! - [`read`]: SSD text into an [`Ssd`], and an [`Ssd`] into a
 //!   [`FlyScenario`](crate::scenario::spec::FlyScenario);
-//! - [`archive`]: the zip archive: reading an SSP file, opening the FMUs it holds.
+//! - [`archive`]: the zip archive: reading an SSP file (the FMUs it holds are opened by
+//!   [`crate::package::open_archived`]).
 //!
 //! The SSP side knows the scenario types ([`crate::scenario::spec`]) and the engine; not the
 //! TOML reader, nor what is done with a flight.
@@ -78,7 +79,7 @@ pub mod read;
 pub mod ssd;
 pub mod write;
 
-pub use archive::{load, open_fmu};
+pub use archive::load;
 pub use export::{export, from_flight};
 pub use read::parse_ssd;
 pub use ssd::*;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-use runner::scenario;
+use runner::package;
 
 /// The folder the CLI takes its FMUs from by default (`target/fmu`, FMI 3.0 in `fmi3/`), made
 /// fresh once per test binary, so that the CLI finds them up to date and no two tests export
@@ -17,8 +17,8 @@ pub fn fmu_dir() -> &'static Path {
         let exe = Path::new(env!("CARGO_BIN_EXE_schuler"));
         let dir = exe.parent().unwrap().parent().unwrap().join("fmu");
         for id in ["truth", "ins", "motion", "decay"] {
-            scenario::shipped_fmu(id, &dir).unwrap();
-            scenario::shipped_fmu_as(cosim::FmiVersion::V3, id, &dir).unwrap();
+            package::shipped_fmu(id, &dir).unwrap();
+            package::shipped_fmu_as(cosim::FmiVersion::V3, id, &dir).unwrap();
         }
         dir
     })
