@@ -3,12 +3,14 @@
 //! something was written ([`Location`]).
 //!
 //! Both readers (the TOML one, [`crate::scenario::toml`], and the SSP one, [`crate::ssp`])
-//! build these types; this module knows neither of them, nor any file format, nor the FMUs.
+//! build these types; this module knows neither of them, nor any file format, nor the FMUs:
+//! only the names of the flight contract ([`crate::contract`]) its shortcuts set.
 
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow, bail};
 
+use crate::contract::{IMU_GRADE, INS, SEED};
 use cosim::{Algorithm, Kind, Value, VarRef, VarType};
 
 pub const DEFAULT_STEP: f64 = 0.01;
@@ -228,14 +230,14 @@ impl FlyScenario {
             }
         }
         for (short, var, given) in [
-            ("imu", "imu_grade", self.imu.as_ref().map(|x| &x.1)),
-            ("seed", "seed", self.seed.as_ref().map(|x| &x.1)),
+            ("imu", IMU_GRADE, self.imu.as_ref().map(|x| &x.1)),
+            ("seed", SEED, self.seed.as_ref().map(|x| &x.1)),
         ] {
             if let Some(at) = given
                 && self
                     .parameters
                     .iter()
-                    .any(|p| p.instance == "ins" && p.var == var)
+                    .any(|p| p.instance == INS && p.var == var)
             {
                 bail!(located(
                     at,
@@ -250,12 +252,12 @@ impl FlyScenario {
     pub fn apply(&mut self, o: &Overrides) {
         if let Some(g) = &o.imu {
             self.parameters
-                .retain(|p| !(p.instance == "ins" && p.var == "imu_grade"));
+                .retain(|p| !(p.instance == INS && p.var == IMU_GRADE));
             self.imu = Some((g.clone(), None));
         }
         if let Some(s) = o.seed {
             self.parameters
-                .retain(|p| !(p.instance == "ins" && p.var == "seed"));
+                .retain(|p| !(p.instance == INS && p.var == SEED));
             self.seed = Some((s, None));
         }
         if let Some(h) = o.step {
@@ -302,7 +304,10 @@ mod tests {
     fn a_set_is_parsed_once_into_its_variable_and_text() {
         let s: Set = " gnss.rate = 5 Hz ".parse().unwrap();
         assert_eq!(s.target, VarRef::new("gnss", "rate"));
-        assert_eq!((s.text.as_str(), s.given.as_str()), ("5 Hz", " gnss.rate = 5 Hz "));
+        assert_eq!(
+            (s.text.as_str(), s.given.as_str()),
+            ("5 Hz", " gnss.rate = 5 Hz ")
+        );
         let v: Set = "ins.x=a=b".parse().unwrap();
         assert_eq!(v.text, "a=b");
         let e = "gnss.rate".parse::<Set>().unwrap_err().to_string();
