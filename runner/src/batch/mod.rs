@@ -74,7 +74,9 @@
 //! codec), [`worker`] (one thread's flights), [`shards`] (partial results and `merge`),
 //! [`output`] (stats.csv, runs.csv, summary.json, the closing lines); the result types are in
 //! [`crate::results::batch`], the figures and page in [`crate::report::batch`]. This module
-//! knows the engine, the scenario side and those; not the command line.
+//! knows the engine, the scenario side ([`crate::load`], [`crate::scenario`], the shipped FMUs
+//! of [`crate::package`]) and those; not the command line (whose overrides come in a [`Plan`],
+//! `--set` already parsed).
 
 pub mod journal;
 pub mod output;

@@ -2,6 +2,10 @@
 //! the IMU grade, and the grid (`--step`, `--stop-time`, `--output-interval`), the algorithm
 //! and `--quiet`. `batch` words two of the helps its own way (see [`super::batch`]).
 //!
+//! What they set over a scenario is one [`Overrides`]
+//! ([`RunFlags::overrides`]), each `--set` parsed there, once, into a [`Set`]: the library
+//! never splits one again.
+//!
 //! (`--seed` is not among them: `fly`'s is the INS's seed, any Integer, `batch`'s the batch
 //! seed S from which every run's is drawn, 0 … 2³²−1 with a default.)
 

@@ -5,7 +5,7 @@
 //! The navigation errors are vectors in the truth's NED ([`schuler_nav::error`]); over a pole
 //! their north and east reverse with the frame, and the lines break there
 //! ([`track::frame_turns`]). The GNSS outages are shaded on them (and on the bias estimates
-//! of [`crate::report::flight`]) where the receiver's `gnss.valid` is false ([`outage_bands`]).
+//! of [`crate::report::flight`]) where the receiver's `gnss.valid` is false (`outage_bands`).
 
 use schuler_nav::error::{attitude_error, velocity_error};
 

@@ -1,7 +1,7 @@
 //! From a [`FlyScenario`] to a [`Flight`] ([`Flight::prepare`]), in named steps: the numbers
-//! checked ([`Grid`]), the FMUs opened ([`open`]: the shipped ones exported when absent or
-//! stale), wired ([`wire`]), set ([`set`]), the grid fixed against the mission ([`grid`]) and
-//! what is recorded chosen ([`record`]); everything that can be checked before running is.
+//! checked (`Grid::check`), the FMUs opened (`open`: the shipped ones exported when absent or
+//! stale), wired (`wire`), set (`set`), the grid fixed against the mission (`grid`) and what
+//! is recorded chosen (`record`); everything that can be checked before running is.
 //!
 //! Knows the engine ([`cosim`]), the flight contract ([`crate::contract`]), the shipped FMUs
 //! ([`crate::package`]) and [`crate::scenario::spec`]; not the file formats a scenario came

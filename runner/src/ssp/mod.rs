@@ -70,8 +70,10 @@
 //! - [`archive`]: the zip archive: reading an SSP file (the FMUs it holds are opened by
 //!   [`crate::package::open_archived`]).
 //!
-//! The SSP side knows the scenario types ([`crate::scenario::spec`]) and the engine; not the
-//! TOML reader, nor what is done with a flight.
+//! The SSP side sits above [`crate::scenario`]: it knows the scenario types
+//! ([`crate::scenario::spec`]), the prepared flight it exports, the zip helpers of
+//! [`crate::package`] and the engine; not the TOML reader, nor what is done with a flight.
+//! The scenario side does not know it ([`crate::load`] picks the reader).
 
 pub mod archive;
 pub mod export;
