@@ -137,7 +137,7 @@ def make_old_root():
     partial.parent.mkdir(parents=True, exist_ok=True)
     r = subprocess.run(
         ["debootstrap", "--variant=minbase", "--include=python3-minimal,libpython3.9-stdlib", "bullseye",
-         str(partial), "http://deb.debian.org/debian"],
+         str(partial)],
         capture_output=True, text=True, timeout=1800,
     )
     if r.returncode != 0:
