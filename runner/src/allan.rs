@@ -137,6 +137,7 @@ impl Setup {
             file: None,
             fmus: shipped_fmus(),
             connections: None,
+            wiring: Default::default(),
             parameters: vec![
                 p("truth", "mission", ParamValue::Str("custom".into())),
                 p("truth", "v_north0", ParamValue::Float(0.0)),

@@ -148,6 +148,36 @@ pub struct GnssAiding {
     pub dof: f64,
 }
 
+/// The INS's inputs its navigation reads, by its parameters: the IMU signals (`imu_input`:
+/// `increments` reads `dtheta_*`, `dvel_*`; `rates` reads `f_*`, `w_*`), the reference
+/// altitude of the baro loop (`altitude_aiding = "baro"`: `alt_ref`), and the GNSS fixes its
+/// filter takes (`gnss_aiding`: `position` reads `gnss_lat`, `gnss_lon`, `gnss_alt` and the
+/// counter `gnss_fix_count`; `position-velocity` also `gnss_v_*`). The `truth_*` inputs feed
+/// only its NEES output: not needed. A flight with one of these fed by nothing is refused.
+pub fn ins_needs(imu_input: &str, altitude_aiding: &str, gnss_aiding: &str) -> Vec<String> {
+    let axes = |names: &[&str]| -> Vec<String> {
+        names
+            .iter()
+            .flat_map(|n| ["x", "y", "z"].map(|a| format!("{n}_{a}")))
+            .collect()
+    };
+    let mut v = match imu_input {
+        "rates" => axes(&["f", "w"]),
+        _ => axes(&["dtheta", "dvel"]),
+    };
+    if altitude_aiding == "baro" {
+        v.push("alt_ref".into());
+    }
+    if gnss_aiding != "none" {
+        v.extend(["gnss_lat", "gnss_lon", "gnss_alt"].map(String::from));
+        if gnss_aiding == "position-velocity" {
+            v.extend(["gnss_v_north", "gnss_v_east", "gnss_v_down"].map(String::from));
+        }
+        v.push("gnss_fix_count".into());
+    }
+    v
+}
+
 /// `start:duration` pairs in s, comma-separated, as the gnss FMU's `outages` parameter.
 pub fn parse_outages(text: &str) -> Option<Vec<(f64, f64)>> {
     text.split(',')

@@ -5,7 +5,7 @@
 //! Built from [`crate::scenario::spec`] alone: this module reads no file and opens no FMU.
 
 use crate::scenario::spec::{
-    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue,
+    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue, Wiring,
 };
 use cosim::Kind;
 
@@ -146,6 +146,7 @@ impl FlyScenario {
             file: None,
             fmus,
             connections: None,
+            wiring: Wiring::Add,
             parameters: vec![ParamSpec {
                 instance: "truth".into(),
                 var: "mission".into(),

@@ -41,6 +41,6 @@ pub use builtin::{BUILT_IN, default_connections};
 pub use prepare::Flight;
 pub use spec::{
     ConnectionSpec, DEFAULT_OUTPUT_INTERVAL, DEFAULT_STEP, FlyScenario, FmuSource, Location,
-    Overrides, ParamSpec, ParamValue, Set, line_column,
+    Overrides, ParamSpec, ParamValue, Set, Wiring, line_column,
 };
 pub use toml::{CONNECTION_KEYS, TOP_KEYS};

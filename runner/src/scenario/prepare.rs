@@ -10,7 +10,7 @@
 use anyhow::{Result, bail};
 use cosim::fmu::did_you_mean;
 use cosim::model_description::Causality;
-use cosim::{FmiVersion, Fmu, Kind, Options, System, Value, VarRef, VarType};
+use cosim::{ErrorKind, FmiVersion, Fmu, Kind, Options, System, Value, VarRef, VarType};
 
 use crate::contract::{
     self, GNSS, GnssAiding, IMU_GRADE, INS, MOTION, SEED, TRACK_FIT, TRUTH, TrackFit,
@@ -19,8 +19,8 @@ use crate::package;
 use crate::places;
 use crate::scenario::builtin::{default_connections, gnss_connections, motion_connections};
 use crate::scenario::spec::{
-    DEFAULT_OUTPUT_INTERVAL, DEFAULT_STEP, DEFAULT_STOP_TIME, FlyScenario, FmuSource, Location,
-    ParamSpec, ParamValue, Set, located,
+    ConnectionSpec, DEFAULT_OUTPUT_INTERVAL, DEFAULT_STEP, DEFAULT_STOP_TIME, FlyScenario,
+    FmuSource, Location, ParamSpec, ParamValue, Set, Wiring, located,
 };
 
 /// A scenario with its FMUs open and its system checked, ready to fly.
@@ -57,6 +57,7 @@ impl Flight {
         let motion = system.fmu(MOTION).is_ok();
         wire(s, &mut system, numbers.gnss, motion)?;
         set(s, &mut system, &parameters, numbers.gnss)?;
+        check_fed(s, &system)?;
         let (grade, seed) = ins_setup(&system, &parameters)?;
         let (options, track_fit) = grid(s, &mut system, &numbers, motion)?;
         record(&mut system);
@@ -253,25 +254,39 @@ fn check_variable(system: &System, r: &str, at: &Option<Location>, what: &str) -
     Ok(())
 }
 
-/// The connections: the scenario's, or the default wiring (with the motion platform's when it
-/// flies), and the receiver's when aided; one by one first, then by name (which skips the
-/// inputs already taken).
+/// The connections: the scenario's first, then the default wiring (the truth → INS set, the
+/// motion platform's when it flies, the receiver's when aided) for whatever they leave
+/// unfed; with `wiring = "replace"` only the scenario's (and the receiver's when aided, unless
+/// the scenario feeds `ins.gnss_fix_count` itself). Within each, one by one first, then by
+/// name (which skips the targets already taken).
 fn wire(s: &FlyScenario, system: &mut System, gnss: bool, motion: bool) -> Result<()> {
     let rates = s.parameters.iter().any(|p| {
         p.instance == INS
             && p.var == "imu_input"
             && matches!(&p.value, ParamValue::Str(v) if v == "rates")
-    });
-    let mut connections = s.connections.clone().unwrap_or_else(|| {
-        let mut v = default_connections(rates);
+    }) || s
+        .sets
+        .iter()
+        .any(|set| set.target == VarRef::new(INS, "imu_input") && set.text == "rates");
+    let own = s.connections.clone().unwrap_or_default();
+    let add = s.wiring == Wiring::Add || s.connections.is_none();
+    let mut defaults = Vec::new();
+    if add {
+        defaults = default_connections(rates);
         if motion {
-            v.extend(motion_connections());
+            defaults.extend(motion_connections());
         }
-        v
-    });
-    if gnss && !connections.iter().any(|c| c.to == "ins.gnss_fix_count") {
-        connections.extend(gnss_connections(gnss_lever_arm(s)));
     }
+    if gnss && (add || !own.iter().any(|c| c.to == "ins.gnss_fix_count")) {
+        defaults.extend(gnss_connections(gnss_lever_arm(s)));
+    }
+    connect(system, &own, false)?;
+    connect(system, &defaults, true)
+}
+
+/// Makes `connections`, one by one first, then by name; `defaults` (the default wiring) leave
+/// out a target already taken, and a by-name connection that finds none left.
+fn connect(system: &mut System, connections: &[ConnectionSpec], defaults: bool) -> Result<()> {
     let (single, by_name): (Vec<_>, Vec<_>) = connections
         .iter()
         .partition(|c| c.from.contains('.') || c.to.contains('.'));
@@ -279,6 +294,10 @@ fn wire(s: &FlyScenario, system: &mut System, gnss: bool, motion: bool) -> Resul
         let what = format!("connection {} -> {}", c.from, c.to);
         check_variable(system, &c.from, &c.at, &what)?;
         check_variable(system, &c.to, &c.at, &what)?;
+        let to = VarRef::parse(&c.to)?;
+        if defaults && system.connections.iter().any(|k| k.to == to) {
+            continue;
+        }
         match c.kind {
             Kind::Input => system.connect(&c.from, &c.to),
             Kind::Parameter => system.connect_parameter(&c.from, &c.to),
@@ -286,11 +305,72 @@ fn wire(s: &FlyScenario, system: &mut System, gnss: bool, motion: bool) -> Resul
         .map_err(|e| located(&c.at, format!("{what}: {e}")))?;
     }
     for c in by_name {
-        system
-            .connect_by_name(&c.from, &c.to, c.kind, &c.suffix)
-            .map_err(|e| located(&c.at, format!("connection {} -> {}: {e}", c.from, c.to)))?;
+        match system.connect_by_name(&c.from, &c.to, c.kind, &c.suffix) {
+            Ok(_) => {}
+            Err(e) if defaults && matches!(e.kind(), ErrorKind::NothingToConnect { .. }) => {}
+            Err(e) => bail!(located(
+                &c.at,
+                format!("connection {} -> {}: {e}", c.from, c.to)
+            )),
+        }
     }
     Ok(())
+}
+
+/// Every input the navigation reads ([`contract::ins_needs`], by the INS's `imu_input`,
+/// `altitude_aiding` and `gnss_aiding` as set or their start values) is connected or set:
+/// refused before the first step otherwise, naming them, as an INS flying on its inputs'
+/// start values is not navigating.
+fn check_fed(s: &FlyScenario, system: &System) -> Result<()> {
+    let text = |var: &str, default: &str| match value(system, INS, var) {
+        Some(Value::String(v)) => v,
+        _ => default.to_owned(),
+    };
+    let needs = contract::ins_needs(
+        &text("imu_input", "increments"),
+        &text("altitude_aiding", "baro"),
+        &text("gnss_aiding", "none"),
+    );
+    let ins = system.fmu(INS)?;
+    let unfed: Vec<String> = needs
+        .iter()
+        .filter(|n| {
+            ins.variable(n)
+                .is_ok_and(|v| v.causality == Causality::Input)
+        })
+        .filter(|n| {
+            let r = VarRef::new(INS, n.as_str());
+            !system.connections.iter().any(|c| c.to == r) && system.setting(&r).is_none()
+        })
+        .map(|n| format!("{INS}.{n}"))
+        .collect();
+    if unfed.is_empty() {
+        return Ok(());
+    }
+    let mut remedies = vec!["connect them with [[connection]]s".to_owned()];
+    if s.wiring == Wiring::Replace {
+        remedies.push("drop wiring = \"replace\", so that the default wiring feeds them".into());
+    }
+    if unfed.iter().any(|n| n.starts_with("ins.gnss_")) && !s.gnss_aided() {
+        remedies.push("fly with aiding = \"gnss\", which wires the receiver to them".into());
+    }
+    bail!(
+        "{}the navigation reads inputs that nothing feeds: {} (neither connected nor set, they \
+         would stay at their start values for the whole flight); {}",
+        s.file
+            .as_ref()
+            .map_or(String::new(), |f| format!("{}: ", f.display())),
+        unfed.join(", "),
+        remedies.join(", or ")
+    )
+}
+
+/// A variable's value as set, or else its FMU's start value.
+fn value(system: &System, fmu: &str, var: &str) -> Option<Value> {
+    system
+        .setting(&VarRef::new(fmu, var))
+        .cloned()
+        .or_else(|| system.fmu(fmu).ok()?.start(var))
 }
 
 /// Whether the scenario or the command line gives the receiver a lever arm other than 0.
@@ -537,11 +617,7 @@ fn record(system: &mut System) {
 /// none): the receiver's outages (start, duration; s) and the degrees of freedom of one
 /// update (3, or 6 with velocity), from the parameters as set or their start values.
 pub fn gnss_aiding(s: &System) -> Option<GnssAiding> {
-    let value = |fmu: &str, var: &str| {
-        s.setting(&VarRef::new(fmu, var))
-            .cloned()
-            .or_else(|| s.fmu(fmu).ok()?.start(var))
-    };
+    let value = |fmu: &str, var: &str| value(s, fmu, var);
     let aiding = match value(INS, "gnss_aiding")? {
         Value::String(a) if a != "none" => a,
         _ => return None,

@@ -87,6 +87,30 @@ pub struct ConnectionSpec {
     pub at: Option<Location>,
 }
 
+/// What a scenario's connections do to the default wiring
+/// ([`crate::scenario::builtin::default_connections`]): add to it (the default; a default
+/// connection to an input or parameter the scenario already feeds is left out), or replace it,
+/// only when the scenario says so (`wiring = "replace"`; an SSP, which holds its whole wiring).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Wiring {
+    #[default]
+    Add,
+    Replace,
+}
+
+impl Wiring {
+    /// The names a scenario file writes.
+    pub const NAMES: [&'static str; 2] = ["add", "replace"];
+
+    pub fn parse(name: &str) -> Option<Wiring> {
+        match name {
+            "add" => Some(Wiring::Add),
+            "replace" => Some(Wiring::Replace),
+            _ => None,
+        }
+    }
+}
+
 /// A parameter value as written.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ParamValue {
@@ -141,6 +165,8 @@ pub struct FlyScenario {
     pub fmus: Vec<(String, FmuSource, Option<Location>)>,
     /// `None`: the default truth → INS set.
     pub connections: Option<Vec<ConnectionSpec>>,
+    /// Whether the connections add to the default wiring or replace it ([`Wiring`]).
+    pub wiring: Wiring,
     pub parameters: Vec<ParamSpec>,
     pub imu: Option<(String, Option<Location>)>,
     pub seed: Option<(i64, Option<Location>)>,

@@ -13,7 +13,7 @@ use toml::Value as Toml;
 use crate::package;
 use crate::scenario::builtin::shipped_fmus;
 use crate::scenario::spec::{
-    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue, located,
+    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue, Wiring, located,
 };
 use cosim::fmu::did_you_mean;
 use cosim::{Algorithm, Kind};
@@ -31,6 +31,7 @@ pub const TOP_KEYS: &[&str] = &[
     "algorithm",
     "aiding",
     "fmus",
+    "wiring",
     "connection",
 ];
 
@@ -272,6 +273,26 @@ impl FlyScenario {
             Some(v) => return Err(wrong_type("connection", "an array of tables", v)),
         };
 
+        let wiring = match string("wiring")? {
+            None => Wiring::Add,
+            Some((w, at)) => match Wiring::parse(&w) {
+                Some(Wiring::Replace) if connections.is_none() => bail!(located(
+                    &at,
+                    "wiring = \"replace\" needs the [[connection]]s that replace the default \
+                     wiring"
+                )),
+                Some(w) => w,
+                None => bail!(located(
+                    &at,
+                    format!(
+                        "wiring \"{w}\": valid are {} (the [[connection]]s add to the default \
+                         wiring, or replace it)",
+                        Wiring::NAMES.join(", ")
+                    )
+                )),
+            },
+        };
+
         let mut parameters = Vec::new();
         for (key, v) in &table {
             if TOP_KEYS.contains(&key.as_str()) {
@@ -364,6 +385,7 @@ impl FlyScenario {
             file: Some(file.to_path_buf()),
             fmus,
             connections,
+            wiring,
             parameters,
             imu: string("imu")?,
             seed,

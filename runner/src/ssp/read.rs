@@ -10,7 +10,7 @@ use anyhow::{Result, anyhow, bail};
 use quick_xml::events::Event;
 
 use crate::scenario::spec::{
-    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue, located,
+    ConnectionSpec, FlyScenario, FmuSource, Location, ParamSpec, ParamValue, Wiring, located,
 };
 use crate::ssp::ssd::*;
 use cosim::Kind;
@@ -539,7 +539,9 @@ impl Ssd {
             description: self.description.clone(),
             file: Some(archive.to_path_buf()),
             fmus,
+            // An SSP holds its whole wiring.
             connections: Some(connections),
+            wiring: Wiring::Replace,
             parameters,
             imu: None,
             seed: None,
