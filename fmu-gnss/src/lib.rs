@@ -159,33 +159,6 @@ fn vec3(values: &Values, vrs: [u32; 3]) -> Vector3<f64> {
     )
 }
 
-/// Parses `outages`: `start:duration` pairs in seconds, comma-separated.
-pub fn parse_outages(text: &str) -> Result<Vec<(f64, f64)>, String> {
-    let bad = |item: &str, why: &str| {
-        format!(
-            "parameter \"outages\": \"{item}\" {why} (expected start:duration pairs in s, \
-             both ≥ 0, comma-separated, e.g. \"1800:60,2400:30\")"
-        )
-    };
-    let mut out = Vec::new();
-    for item in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        let (s, d) = item
-            .split_once(':')
-            .ok_or_else(|| bad(item, "is not start:duration"))?;
-        let num = |x: &str| {
-            x.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite() && *v >= 0.0)
-        };
-        match (num(s), num(d)) {
-            (Some(s), Some(d)) => out.push((s, d)),
-            _ => return Err(bad(item, "has a value that is not a number ≥ 0")),
-        }
-    }
-    Ok(out)
-}
-
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Config {
     rate: f64,
@@ -200,9 +173,13 @@ struct Config {
 
 impl Config {
     fn from_values(values: &Values) -> Result<Config, String> {
-        let mut outages = vec![(values.real(OUTAGE_START), values.real(OUTAGE_DURATION))];
-        outages.extend(parse_outages(values.string(OUTAGES))?);
-        outages.retain(|&(_, d)| d > 0.0);
+        // Checked as the app checks them ([`schuler_nav::outages`]): no empty item, none
+        // overlapping another.
+        let outages = schuler_nav::outages::all(
+            values.real(OUTAGE_START),
+            values.real(OUTAGE_DURATION),
+            values.string(OUTAGES),
+        )?;
         Ok(Config {
             rate: values.real(RATE),
             sigma_h: values.real(SIGMA_H),
@@ -405,18 +382,6 @@ mod tests {
     #[test]
     fn the_model_description_is_valid() {
         fmi2_export::model_description_xml::<Gnss>().unwrap();
-    }
-
-    #[test]
-    fn outages_parse_and_a_bad_item_names_the_parameter() {
-        assert_eq!(
-            parse_outages(" 1800:60, 2400:30 ").unwrap(),
-            vec![(1800.0, 60.0), (2400.0, 30.0)]
-        );
-        assert_eq!(parse_outages("").unwrap(), vec![]);
-        let e = parse_outages("1800-60").unwrap_err();
-        assert!(e.starts_with("parameter \"outages\": \"1800-60\""), "{e}");
-        assert!(parse_outages("5:-1").is_err());
     }
 
     /// A 10 m forward lever arm, heading east, level: the antenna is 10 m east of the body, at

@@ -7,7 +7,8 @@
 //! gravity ([`gravity`]), frame rates ([`rates`]), a pole-safe position
 //! representation ([`position`]), geodetic/ECEF conversion ([`ecef`]),
 //! attitude representations ([`attitude`]), the position error between
-//! two positions ([`error`]), the IMU grades of the INS ([`imu_grade`]) and the
+//! two positions ([`error`]), the IMU grades of the INS ([`imu_grade`]), a GNSS receiver's
+//! outage list ([`outages`]) and the
 //! Allan variance of an IMU's output, with the lines IEEE Std 952 reads from it ([`allan`]).
 //!
 //! Every public function names the equation it implements: "seed eq. N"
@@ -83,6 +84,7 @@ pub mod error;
 pub mod geodesic;
 pub mod gravity;
 pub mod imu_grade;
+pub mod outages;
 pub mod position;
 pub mod radii;
 pub mod rates;

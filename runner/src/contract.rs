@@ -36,6 +36,18 @@ pub const NIS: &str = "ins.nis";
 pub const GNSS_VALID: &str = "gnss.valid";
 pub const GNSS_FIX_COUNT: &str = "gnss.fix_count";
 
+/// The truth's body angular rate (rad/s), what the INS integrates each step.
+pub const TRUTH_BODY_RATE: [&str; 3] = ["truth.w_x", "truth.w_y", "truth.w_z"];
+
+/// The largest rotation of the body in one step (ω·h, rad) before the INS's integration of the
+/// step is a visible part of a flight's error. The strapdown update integrates each step's
+/// rotation with a series in α = ω·h (coning, and sculling to third order in α:
+/// [`schuler_nav::strapdown`]), whose error grows as α³: the aerobatic mission (roll rate up
+/// to π rad/s) flown with the ideal IMU ends 0.4 mm off at α = 0.031 (h = 0.01 s), 0.42 m at
+/// α = 0.31 (h = 0.1 s), 78 m at α = 1.6 (h = 0.5 s). At 0.1 rad that is about 13 mm over its
+/// ten minutes, 1–2 % of the ~1 m σ of a GNSS-aided INS, the smallest error a flight shows.
+pub const STEP_ROTATION_LIMIT: f64 = 0.1;
+
 /// The motion platform's parameters its figures draw (the legs of its washout), as set or
 /// else as the FMU's start values.
 pub const MOTION_DRAWN: [&str; 2] = ["motion.leg_min", "motion.leg_max"];
@@ -142,7 +154,7 @@ impl Columns {
 #[derive(Debug, Clone, PartialEq)]
 pub struct GnssAiding {
     /// (start, duration), s: `outage_start`/`outage_duration` and the `outages` list, those of
-    /// a positive duration.
+    /// a positive duration, checked as the receiver checks them ([`schuler_nav::outages`]).
     pub outages: Vec<(f64, f64)>,
     /// 3 (position), or 6 (`position-velocity`).
     pub dof: f64,
@@ -178,30 +190,9 @@ pub fn ins_needs(imu_input: &str, altitude_aiding: &str, gnss_aiding: &str) -> V
     v
 }
 
-/// `start:duration` pairs in s, comma-separated, as the gnss FMU's `outages` parameter.
-pub fn parse_outages(text: &str) -> Option<Vec<(f64, f64)>> {
-    text.split(',')
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(|item| {
-            let (s, d) = item.split_once(':')?;
-            Some((s.trim().parse().ok()?, d.trim().parse().ok()?))
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn outages_parse() {
-        assert_eq!(
-            parse_outages("1800:60, 2400:30"),
-            Some(vec![(1800.0, 60.0), (2400.0, 30.0)])
-        );
-        assert_eq!(parse_outages("x"), None);
-    }
 
     #[test]
     fn columns_are_found_once() {

@@ -126,3 +126,118 @@ fn a_filter_without_its_fixes_is_refused_naming_them() {
     assert!(e.contains("aiding = \"gnss\""), "{e}");
     assert!(!d.join("g").exists());
 }
+
+/// The rows: `gnss.outages = "10:5,12:5"` (overlapping) and `"10:5,,20:5"` (an empty item)
+/// were accepted. Now both are refused before the flight, naming the item and the character it
+/// starts at, and where the list was given (the `--set`, or the scenario's file:line:col); and
+/// the receiver FMU itself refuses them, so any importer (here `simulate`) gets the same.
+#[test]
+fn overlapping_or_empty_outages_are_refused_where_they_are_written() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    let fly = |list: &str| {
+        let set = format!("gnss.outages={list}");
+        refused(
+            &[
+                "fly",
+                "--aiding",
+                "gnss",
+                "--set",
+                &set,
+                "--stop-time",
+                "60",
+                "--out",
+                "o",
+            ],
+            d,
+        )
+    };
+    let e = fly("10:5,12:5");
+    assert!(
+        e.contains(
+            "--set gnss.outages=10:5,12:5: gnss: parameter \"outages\": item 2 \"12:5\" (at \
+             character 6) overlaps item 1 \"10:5\""
+        ),
+        "{e}"
+    );
+    let e = fly("10:5,,20:5");
+    assert!(
+        e.contains("parameter \"outages\": item 2 (at character 6) is empty"),
+        "{e}"
+    );
+    assert!(!d.join("o").exists());
+
+    write(
+        d,
+        "g.toml",
+        "aiding = \"gnss\"\nstop_time = 60\n[gnss]\noutages = \"10:5,12:5\"\n",
+    );
+    let e = refused(&["fly", "g.toml"], d);
+    assert!(
+        e.contains("g.toml:4:11: gnss: parameter \"outages\": item 2"),
+        "{e}"
+    );
+
+    let gnss = common::fmu_dir().join("gnss.fmu");
+    runner::package::shipped_fmu("gnss", common::fmu_dir()).unwrap();
+    let p = schuler(
+        &[
+            "simulate",
+            gnss.to_str().unwrap(),
+            "--start-value",
+            "outages=10:5,12:5",
+            "--stop-time",
+            "1",
+            "--output",
+            "s.csv",
+        ],
+        d,
+    );
+    assert_eq!(p.status.code(), Some(1));
+    let e = stderr(&p);
+    assert!(
+        e.contains("ERROR: parameter \"outages\": item 2 \"12:5\" (at character 6) overlaps"),
+        "{e}"
+    );
+}
+
+/// The row: `"100:1000"` in a 600-s flight gave `outages: []`. Now the outage still open at
+/// the end is reported as such, at the last row, with when it would have ended; the receiver
+/// indeed gave no fix from 100 s to the end.
+#[test]
+fn an_outage_open_at_the_end_is_reported_as_open() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    ok(
+        &[
+            "fly",
+            "--aiding",
+            "gnss",
+            "--set",
+            "gnss.outages=100:1000",
+            "--stop-time",
+            "600",
+            "--out",
+            "o",
+            "-q",
+        ],
+        d,
+    );
+    let s = summary(&d.join("o"));
+    let o = s["gnss_aiding"]["outages"].as_array().unwrap();
+    assert_eq!(o.len(), 1, "{s}");
+    assert_eq!(o[0]["open_at_end"], true);
+    assert_eq!(o[0]["start_s"], 100.0);
+    assert_eq!(o[0]["end_s"], 600.0);
+    assert_eq!(o[0]["planned_end_s"], 1100.0);
+    let text = std::fs::read_to_string(d.join("o/trajectory.csv")).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let (t, valid) = (at("time"), at("gnss.valid"));
+    for l in lines {
+        let f: Vec<&str> = l.split(',').collect();
+        let time: f64 = f[t].parse().unwrap();
+        assert_eq!(f[valid] == "true", time < 100.0, "t = {time}: {}", f[valid]);
+    }
+}

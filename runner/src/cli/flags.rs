@@ -24,6 +24,15 @@ pub struct ImuFlag {
     pub imu: Option<String>,
 }
 
+/// `--force`: "I accept": go ahead with what is refused by default as most likely a mistake.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ForceFlag {
+    /// Go ahead with what is refused by default as most likely a mistake, saying so (fly: a
+    /// trajectory.csv estimated above 1 GiB).
+    #[arg(long)]
+    pub force: bool,
+}
+
 /// The grid, the algorithm and `--quiet`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunFlags {

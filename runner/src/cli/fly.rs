@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Result, bail};
 use cosim::FmiVersion;
 
-use crate::cli::flags::{ImuFlag, RunFlags};
+use crate::cli::flags::{ForceFlag, ImuFlag, RunFlags};
 use crate::console;
 use crate::fly;
 use crate::load;
@@ -39,6 +39,14 @@ pub struct FlyArgs {
     /// both fly the same numbers. FMU files a scenario names fly as the version they are.
     #[arg(long, value_name = "VERSION", default_value = "2")]
     pub fmi: FmiVersion,
+    /// The columns of trajectory.csv after time, in this order (comma-separated or repeated:
+    /// truth.lat,ins.lat,err.horizontal): any output of the flight's FMUs as INSTANCE.NAME, or
+    /// err.north, err.east, err.down, err.horizontal; default: all of them. The summary, plots
+    /// and report are the same either way.
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    pub output_variables: Vec<String>,
+    #[command(flatten)]
+    pub force: ForceFlag,
     #[command(flatten)]
     pub run: RunFlags,
 }
@@ -50,9 +58,27 @@ pub fn fly(a: FlyArgs) -> Result<()> {
     let mut s = load::scenario(&a.scenario)?;
     s.apply(&a.run.overrides(&a.imu, a.seed)?);
     let flight = Flight::prepare_as(&s, a.fmi)?;
+    // What will be written, checked before the first step.
+    let recorded: Vec<String> = flight
+        .system
+        .record
+        .iter()
+        .flatten()
+        .map(|r| r.to_string())
+        .collect();
+    let trajectory = fly::Trajectory::choose(&recorded, &a.output_variables)?;
+    if let Some(note) = fly::output::check_size(&flight, &trajectory, a.force.force)? {
+        eprintln!("note: {note}");
+    }
     let dir = a.out.unwrap_or_else(|| fly::default_dir(&flight));
     let quiet = a.run.quiet;
-    let flown = fly::fly(&flight, &dir, console::progress_wanted(quiet))?;
+    let asked = fly::Asked {
+        output_variables: a.output_variables.clone(),
+    };
+    let flown = fly::fly_asked(&flight, &dir, console::progress_wanted(quiet), &asked)?;
+    if let Some(w) = &flown.summary.step_warning {
+        eprintln!("warning: {w}");
+    }
     if let Some(r) = &flown.replaced {
         eprintln!(
             "note: replaced the results of another setup in {}: {r}",

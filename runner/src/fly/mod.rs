@@ -45,9 +45,12 @@ use crate::results::flight::{
     Column, ERROR_COLUMNS, ERROR_UNIT, Failure, Recorded, SETUP_KEYS, Summary,
 };
 use crate::results::{earlier_summary, replaced_setup};
-use crate::run;
 use crate::scenario::Flight;
 use cosim::{Master, Outputs, Value};
+
+pub mod output;
+use output::StepCheck;
+pub use output::Trajectory;
 
 /// The most rows kept in memory for the plots; longer runs keep every k-th row (and the last).
 const PLOT_ROWS: usize = 4000;
@@ -62,6 +65,13 @@ pub struct Flown {
     pub plots: Vec<PathBuf>,
     /// The setup of the results this run replaced, where it differs ("seed 3 (now 1)").
     pub replaced: Option<String>,
+}
+
+/// What `fly` is asked to write besides the defaults: the columns of trajectory.csv
+/// (`--output-variables`, [`Trajectory::choose`]; none: all of them).
+#[derive(Debug, Clone, Default)]
+pub struct Asked {
+    pub output_variables: Vec<String>,
 }
 
 /// The default output folder: `out/<scenario>-<grade>-seed<N>` (and `-gnss` when aided), so
@@ -93,7 +103,7 @@ fn drawn_parameters(flight: &Flight) -> Vec<(String, f64)> {
 /// Every column of trajectory.csv with its unit: `time` in s (FMI's independent variable), the
 /// FMUs' outputs in the units (and display units) their model descriptions declare, the
 /// position errors in m.
-fn columns_with_units(flight: &Flight, recorded: &[String]) -> Vec<Column> {
+fn columns_with_units(flight: &Flight, written: &[String]) -> Vec<Column> {
     let fmu_column = |name: &str| {
         let v = cosim::VarRef::parse(name)
             .ok()
@@ -105,11 +115,13 @@ fn columns_with_units(flight: &Flight, recorded: &[String]) -> Vec<Column> {
         }
     };
     std::iter::once(Column::new("time", Some("s")))
-        .chain(recorded.iter().map(|c| fmu_column(c)))
         .chain(
-            ERROR_COLUMNS
+            written
                 .iter()
-                .map(|c| Column::new(c, Some(ERROR_UNIT))),
+                .map(|c| match ERROR_COLUMNS.contains(&c.as_str()) {
+                    true => Column::new(c, Some(ERROR_UNIT)),
+                    false => fmu_column(c),
+                }),
         )
         .collect()
 }
@@ -119,10 +131,16 @@ fn columns_with_units(flight: &Flight, recorded: &[String]) -> Vec<Column> {
 /// stops later still writes its rows, a summary saying `"completed": false` and the plots of
 /// what it has, and comes back `Ok` with `summary.completed == false`.
 pub fn fly(flight: &Flight, dir: &Path, progress: bool) -> Result<Flown> {
+    fly_asked(flight, dir, progress, &Asked::default())
+}
+
+/// [`fly`], writing the columns `asked` names.
+pub fn fly_asked(flight: &Flight, dir: &Path, progress: bool, asked: &Asked) -> Result<Flown> {
     let mut master = Master::new(&flight.system, flight.options.clone())?;
+    let trajectory = Trajectory::choose(master.columns(), &asked.output_variables)?;
     let existed = dir.exists();
     let lock = OutputLock::take(dir)?;
-    let result = fly_locked(flight, &mut master, &lock, progress);
+    let result = fly_locked(flight, &mut master, &lock, progress, &trajectory);
     if result.is_err() && !existed {
         // Refused before its first row: leave no folder behind that this run made.
         let _ = std::fs::remove_file(dir.join(crate::files::LOCK));
@@ -136,6 +154,7 @@ fn fly_locked(
     master: &mut Master,
     lock: &OutputLock,
     progress: bool,
+    trajectory: &Trajectory,
 ) -> Result<Flown> {
     let dir = lock.dir();
     let columns: Vec<String> = master.columns().to_vec();
@@ -155,8 +174,7 @@ fn fly_locked(
             .with_context(|| format!("cannot create {}", csv_path.display()))?;
         let mut out = std::io::BufWriter::new(file);
         let header: Vec<String> = std::iter::once("time".to_owned())
-            .chain(columns.iter().map(|c| csv::field(c)))
-            .chain(ERROR_COLUMNS.iter().map(|c| c.to_string()))
+            .chain(trajectory.names.iter().map(|c| csv::field(c)))
             .collect();
         writeln!(out, "{}", header.join(","))
             .with_context(|| format!("cannot write {}", csv_path.display()))?;
@@ -180,6 +198,7 @@ fn fly_locked(
     let mut max_h = (f64::NAN, f64::NAN);
     let mut line = String::new();
     let mut bar = Progress::new(progress);
+    let mut step_check = StepCheck::new(&columns);
 
     let began = Instant::now();
     let (result, said) = crate::console::kept(|| {
@@ -187,12 +206,9 @@ fn fly_locked(
             let v = o.values();
             let real = |i: usize| v[i].as_f64();
             let err = position_error(truth.map(real), ins.map(real));
-            run::csv_row(&mut line, t, o);
-            for e in err {
-                line.push(',');
-                csv::push_number(&mut line, e);
-            }
+            trajectory.row(&mut line, t, o, &err);
             line.push('\n');
+            step_check.add(v);
             let w = match &mut out {
                 Some(w) => w,
                 None => out.insert(open()?),
@@ -268,7 +284,8 @@ fn fly_locked(
         wall_time,
         aided: aided.filter(|_| filter.is_some()),
         track_fit: flight.track_fit,
-        columns: columns_with_units(flight, &columns),
+        columns: columns_with_units(flight, &trajectory.names),
+        step_warning: step_check.warning(options.step),
     };
     let json = summary.to_json();
     let replaced = earlier_summary(dir).and_then(|old| replaced_setup(&old, &json, &SETUP_KEYS));

@@ -56,6 +56,8 @@ pub struct AidedScore {
     n: usize,
     /// Per outage: its end (s), the error N/E/D (m) and the filter's σ N/E/D (m) there.
     pub at_outage_end: Vec<(f64, [f64; 3], [f64; 3])>,
+    /// The last row: its time, error and σ, for an outage still open at the end.
+    last: Option<(f64, [f64; 3], [f64; 3])>,
 }
 
 impl AidedScore {
@@ -73,10 +75,11 @@ impl AidedScore {
 
     /// One output row: time, error N/E/D, position covariance, the last NIS.
     pub fn add(&mut self, t: f64, e: [f64; 3], c: [f64; 6], nis: f64) {
+        let sigma = [c[0].sqrt(), c[1].sqrt(), c[2].sqrt()];
+        self.last = Some((t, e, sigma));
         for &(s, d) in &self.outages {
             if (t - (s + d)).abs() < 1e-9 {
-                self.at_outage_end
-                    .push((t, e, [c[0].sqrt(), c[1].sqrt(), c[2].sqrt()]));
+                self.at_outage_end.push((t, e, sigma));
             }
         }
         if t < SCORE_FROM || self.in_outage(t) {
@@ -86,6 +89,15 @@ impl AidedScore {
         self.sum_nees += position_nees(e, c);
         self.sum_nis += nis;
         self.n += 1;
+    }
+
+    /// The outage still open at the last row, if one is: (start, planned end), s.
+    pub fn open_at_end(&self) -> Option<(f64, f64)> {
+        let (t, ..) = self.last?;
+        self.outages
+            .iter()
+            .find(|&&(s, d)| s <= t && t < s + d - 1e-9)
+            .map(|&(s, d)| (s, s + d))
     }
 
     pub fn to_json(&self) -> Json {
@@ -102,12 +114,35 @@ impl AidedScore {
             "position_anees_band_95": band(3.0),
             "mean_nis": num(self.sum_nis / n),
             "mean_nis_band_95": band(self.nis_dof),
-            "outages": self.at_outage_end.iter().map(|(t, e, s)| json!({
+            "outages": self.outages_json(),
+        })
+    }
+
+    /// Per outage that ended, its end and the error and σ there; then, for one still open at
+    /// the end of the flight, the same at the last row with `open_at_end` and when it would
+    /// have ended.
+    fn outages_json(&self) -> Vec<Json> {
+        let entry = |t: &f64, e: &[f64; 3], s: &[f64; 3]| {
+            json!({
                 "end_s": t,
                 "error_m": {"north": num(e[0]), "east": num(e[1]), "down": num(e[2])},
                 "sigma_m": {"north": num(s[0]), "east": num(s[1]), "down": num(s[2])},
-            })).collect::<Vec<_>>(),
-        })
+            })
+        };
+        let mut v: Vec<Json> = self
+            .at_outage_end
+            .iter()
+            .map(|(t, e, s)| entry(t, e, s))
+            .collect();
+        if let (Some((start, planned)), Some((t, e, s))) = (self.open_at_end(), &self.last) {
+            let mut open = entry(t, e, s);
+            let o = open.as_object_mut().expect("an object");
+            o.insert("open_at_end".into(), json!(true));
+            o.insert("start_s".into(), json!(start));
+            o.insert("planned_end_s".into(), json!(planned));
+            v.push(open);
+        }
+        v
     }
 }
 
@@ -122,6 +157,29 @@ mod tests {
         // Correlated: [[2 1 0] [1 2 0] [0 0 1]], e = (1, 1, 0): eᵀP⁻¹e = 2/3.
         let c = [2.0, 2.0, 1.0, 1.0, 0.0, 0.0];
         assert!((position_nees([1.0, 1.0, 0.0], c) - 2.0 / 3.0).abs() < 1e-12);
+    }
+
+    /// An outage past the last row is reported at that row as still open; one that ended on a
+    /// row is reported there, as before.
+    #[test]
+    fn an_outage_open_at_the_end_is_reported_as_such() {
+        let mut a = AidedScore::new(vec![(10.0, 5.0), (100.0, 1000.0)], 3.0);
+        let c = [4.0, 9.0, 1.0, 0.0, 0.0, 0.0];
+        for t in [0.0, 15.0, 600.0] {
+            a.add(t, [t, 0.0, 0.0], c, 3.0);
+        }
+        assert_eq!(a.open_at_end(), Some((100.0, 1100.0)));
+        let j = a.to_json();
+        let o = j["outages"].as_array().unwrap();
+        assert_eq!(o.len(), 2);
+        assert_eq!(
+            (o[0]["end_s"].as_f64(), o[0].get("open_at_end")),
+            (Some(15.0), None)
+        );
+        assert_eq!(o[1]["open_at_end"], true);
+        assert_eq!(o[1]["end_s"], 600.0);
+        assert_eq!(o[1]["planned_end_s"], 1100.0);
+        assert_eq!(o[1]["sigma_m"]["east"], 3.0);
     }
 
     /// χ²(100): 74.22 and 129.56 (tables).

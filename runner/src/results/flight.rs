@@ -131,6 +131,9 @@ pub struct Summary {
     pub track_fit: Option<TrackFit>,
     /// Every column of trajectory.csv, in order, with its unit.
     pub columns: Vec<Column>,
+    /// When the step is long enough for the INS's integration of it to be a visible part of
+    /// the error: why ([`crate::fly::output::StepCheck`]).
+    pub step_warning: Option<String>,
 }
 
 /// Why a run stopped early: the FMU, the FMI call, the time, the status it returned and the
@@ -222,6 +225,9 @@ impl Summary {
         if self.drift_rate().is_none() {
             j["drift_rate_note"] = json!(drift_rate_note(self.end_time));
         }
+        if let Some(w) = &self.step_warning {
+            j["step_warning"] = json!(w);
+        }
         j["columns"] = Json::Array(self.columns.iter().map(Column::to_json).collect());
         j
     }
@@ -255,6 +261,7 @@ mod tests {
             wall_time: 2.0,
             aided: None,
             track_fit: TrackFit::from_values([0.0; 4]),
+            step_warning: None,
             columns: vec![
                 Column::new("time", Some("s")),
                 Column::new("truth.seen", None),

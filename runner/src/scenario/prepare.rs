@@ -61,7 +61,7 @@ impl Flight {
         let (grade, seed) = ins_setup(&system, &parameters)?;
         let (options, track_fit) = grid(s, &mut system, &numbers, motion)?;
         record(&mut system);
-        let gnss = gnss_aiding(&system);
+        let gnss = gnss_aiding(&system).map_err(|e| outages_located(s, &parameters, e))?;
         Ok(Flight {
             name: s.name.clone(),
             description: s.description.clone(),
@@ -614,30 +614,57 @@ fn record(system: &mut System) {
 }
 
 /// When the INS filters GNSS fixes (an instance `gnss`, and `ins.gnss_aiding` other than
-/// none): the receiver's outages (start, duration; s) and the degrees of freedom of one
-/// update (3, or 6 with velocity), from the parameters as set or their start values.
-pub fn gnss_aiding(s: &System) -> Option<GnssAiding> {
+/// none): the receiver's outages (start, duration; s; refused as the receiver refuses them:
+/// [`schuler_nav::outages::all`]) and the degrees of freedom of one update (3, or 6 with
+/// velocity), from the parameters as set or their start values.
+pub fn gnss_aiding(s: &System) -> Result<Option<GnssAiding>, String> {
     let value = |fmu: &str, var: &str| value(s, fmu, var);
-    let aiding = match value(INS, "gnss_aiding")? {
-        Value::String(a) if a != "none" => a,
-        _ => return None,
+    let aiding = match value(INS, "gnss_aiding") {
+        Some(Value::String(a)) if a != "none" => a,
+        _ => return Ok(None),
     };
-    s.fmu(GNSS).ok()?;
+    if s.fmu(GNSS).is_err() {
+        return Ok(None);
+    }
     let real = |var: &str| match value(GNSS, var) {
         Some(Value::Real(x)) => x,
         _ => 0.0,
     };
-    let mut outages = vec![(real("outage_start"), real("outage_duration"))];
-    if let Some(Value::String(list)) = value(GNSS, "outages") {
-        outages.extend(contract::parse_outages(&list).unwrap_or_default());
-    }
-    outages.retain(|&(_, d)| d > 0.0);
+    let list = match value(GNSS, "outages") {
+        Some(Value::String(list)) => list,
+        _ => String::new(),
+    };
+    let outages = schuler_nav::outages::all(real("outage_start"), real("outage_duration"), &list)?;
     let dof = if aiding == "position-velocity" {
         6.0
     } else {
         3.0
     };
-    Some(GnssAiding { outages, dof })
+    Ok(Some(GnssAiding { outages, dof }))
+}
+
+/// A refusal of the receiver's outages, where they were given: a `--set gnss.outages`, else
+/// the scenario's `[gnss] outages`, else where `outage_start` or `outage_duration` was given
+/// (the last of each, as it is the one applied).
+fn outages_located(s: &FlyScenario, parameters: &[ParamSpec], e: String) -> anyhow::Error {
+    for vars in [&["outages"][..], &["outage_start", "outage_duration"]] {
+        let set = s
+            .sets
+            .iter()
+            .rev()
+            .find(|set| set.target.fmu == GNSS && vars.contains(&set.target.var.as_str()));
+        if let Some(set) = set {
+            return anyhow::anyhow!("--set {}: gnss: {e}", set.given);
+        }
+        let given = parameters
+            .iter()
+            .rev()
+            .find(|p| p.instance == GNSS && vars.contains(&p.var.as_str()));
+        if let Some(p) = given {
+            return located(&p.at, format!("gnss: {e}"));
+        }
+    }
+    anyhow::anyhow!("gnss: {e}")
 }
 
 /// `at.instance` acts only every 1/`at.var` s from the start (Hz, as set — scenario, `--set`,
