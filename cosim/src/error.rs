@@ -308,7 +308,7 @@ pub enum ErrorKind {
         given: VarType,
     },
     /// Text that does not parse as the variable's type.
-    #[error("\"{text}\" is not {}", article(*expected))]
+    #[error("{}", bad_value(text, *expected))]
     BadValue {
         /// The text given.
         text: String,
@@ -419,6 +419,20 @@ impl Error {
 }
 
 /// What a value of the type is, for messages: "a number", "an integer".
+/// Why `text` is not a value of `ty`: an integer outside the 32 bits of an FMI Integer says so,
+/// with the range; anything else is not of the type.
+fn bad_value(text: &str, ty: VarType) -> String {
+    if ty == VarType::Integer && text.trim().parse::<i128>().is_ok() {
+        return format!(
+            "{} is outside the Integer range {} … {}",
+            text.trim(),
+            i32::MIN,
+            i32::MAX
+        );
+    }
+    format!("\"{text}\" is not {}", article(ty))
+}
+
 fn article(ty: VarType) -> &'static str {
     match ty {
         VarType::Real => "a number",

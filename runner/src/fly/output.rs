@@ -164,7 +164,7 @@ pub fn bytes_text(b: u64) -> String {
 pub fn check_size(flight: &Flight, t: &Trajectory, force: bool) -> Result<Option<String>> {
     let (bytes, rows) = estimate_bytes(flight, t)?;
     let what = format!(
-        "trajectory.csv will be about {} ({rows} rows of {} columns, one each {} s)",
+        "trajectory.csv will be about {} ({rows} rows of {} columns, one every {} s)",
         bytes_text(bytes),
         t.names.len() + 1,
         flight
@@ -174,8 +174,9 @@ pub fn check_size(flight: &Flight, t: &Trajectory, force: bool) -> Result<Option
     );
     if bytes > MAX_UNASKED_BYTES && !force {
         bail!(
-            "{what}, over the {} that fly writes unasked: give a longer --output-interval, \
-             fewer columns with --output-variables, or --force to write it anyway",
+            "{what}, over the 1 GiB ({}) that fly writes unasked: give a longer \
+             --output-interval, fewer columns with --output-variables, or --force to write it \
+             anyway",
             bytes_text(MAX_UNASKED_BYTES)
         );
     }
@@ -228,15 +229,30 @@ impl StepCheck {
                 csv::number(step),
                 csv::number((alpha * 1000.0).round() / 1000.0),
                 csv::number((self.max_rate * 1000.0).round() / 1000.0),
-                csv::number(STEP_ROTATION_LIMIT / self.max_rate)
+                two_digits_down(STEP_ROTATION_LIMIT / self.max_rate)
             )
         })
     }
 }
 
+/// `x` > 0 rounded down to two significant digits, as text: 0.0318… → "0.031".
+fn two_digits_down(x: f64) -> String {
+    let e = x.log10().floor() as i32 - 1;
+    let p = 10f64.powi(e);
+    let decimals = (-e).max(0) as usize;
+    format!("{:.decimals$}", (x / p).floor() * p)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_step_limit_reads_in_two_digits() {
+        assert_eq!(two_digits_down(0.1 / std::f64::consts::PI), "0.031");
+        assert_eq!(two_digits_down(2.57), "2.5");
+        assert_eq!(two_digits_down(1700.0), "1700");
+    }
 
     #[test]
     fn sizes_read_in_three_digits() {

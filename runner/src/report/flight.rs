@@ -106,17 +106,18 @@ fn caption(file: &str) -> &'static str {
         }
         "velocity_error.svg" => {
             "INS velocity error (the INS's velocity vector minus the true, in the truth's NED), \
-             with the ±1σ and ±3σ the filter predicts when the INS is GNSS-aided (the \
-             free-inertial INS gives no velocity σ); over a pole north and east reverse with the \
-             frame and their lines break (dashed)."
+             with the ±1σ and ±3σ envelopes the INS's error covariance predicts (free-inertial, \
+             or the filter's when GNSS-aided; none drawn when the INS predicts no σ); over a \
+             pole north and east reverse with the frame and their lines break (dashed)."
         }
         "attitude_error.svg" => {
             "INS attitude error: the small rotation φ from the true body attitude to the INS's, \
              C_INS = exp([φ×]) C_true, both in the truth's NED; its north and east components \
              are the tilts, its down component the heading error (INS minus true yaw in level \
-             flight). ±1σ and ±3σ of the filter when the INS is GNSS-aided (the free-inertial \
-             INS gives no attitude σ); over a pole the tilts reverse with the frame and their \
-             lines break (dashed)."
+             flight), with the ±1σ and ±3σ envelopes the INS's error covariance predicts \
+             (free-inertial, or the filter's when GNSS-aided; none drawn when the INS predicts \
+             no σ); over a pole the tilts reverse with the frame and their lines break \
+             (dashed)."
         }
         "bias_estimates.svg" => {
             "GNSS aiding: the filter's accelerometer (mg) and gyro (°/h) bias estimates against \

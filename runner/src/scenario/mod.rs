@@ -6,7 +6,8 @@
 //! - [`spec`]: the scenario types, which both readers build and neither owns;
 //! - [`builtin`]: the built-in scenarios and the default wiring;
 //! - [`toml`]: the scenario file reader;
-//! - [`prepare`]: a scenario into a [`Flight`], FMUs open and checked.
+//! - [`prepare`]: a scenario into a [`Flight`], FMUs open and checked; [`wiring`]: its
+//!   connections over the default wiring, and nothing the navigation reads left unfed.
 //!
 //! [`crate::load`] picks the reader: a built-in name, a TOML file, or an SSP ([`crate::ssp`],
 //! which builds [`spec`]'s types from above). This module knows its own scenario formats, the
@@ -32,6 +33,7 @@ pub mod builtin;
 pub mod prepare;
 pub mod spec;
 pub mod toml;
+pub mod wiring;
 
 /// The annotated scenario file `schuler scenarios --template` prints, and docs/scenarios.md
 /// shows; it flies as written.

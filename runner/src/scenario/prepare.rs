@@ -9,19 +9,20 @@
 
 use anyhow::{Result, bail};
 use cosim::fmu::did_you_mean;
-use cosim::model_description::Causality;
-use cosim::{ErrorKind, FmiVersion, Fmu, Kind, Options, System, Value, VarRef, VarType};
+use cosim::model_description::{Causality, ScalarVariable};
+use cosim::{FmiVersion, Fmu, Options, System, Value, VarRef, VarType};
 
 use crate::contract::{
     self, GNSS, GnssAiding, IMU_GRADE, INS, MOTION, SEED, TRACK_FIT, TRUTH, TrackFit,
 };
+use crate::csv::number;
 use crate::package;
 use crate::places;
-use crate::scenario::builtin::{default_connections, gnss_connections, motion_connections};
 use crate::scenario::spec::{
-    ConnectionSpec, DEFAULT_OUTPUT_INTERVAL, DEFAULT_STEP, DEFAULT_STOP_TIME, FlyScenario,
-    FmuSource, Location, ParamSpec, ParamValue, Set, Wiring, located,
+    DEFAULT_OUTPUT_INTERVAL, DEFAULT_STEP, DEFAULT_STOP_TIME, FlyScenario, FmuSource, Location,
+    ParamSpec, ParamValue, Set, located,
 };
+use crate::scenario::wiring::{check_fed, value, wire};
 
 /// A scenario with its FMUs open and its system checked, ready to fly.
 pub struct Flight {
@@ -105,7 +106,11 @@ impl Grid {
         {
             bail!(located(
                 at,
-                format!("seed {seed} is outside the Integer range of the INS")
+                format!(
+                    "seed {seed} is outside the Integer range of the INS, {} … {}",
+                    i32::MIN,
+                    i32::MAX
+                )
             ));
         }
         let gnss = match &s.aiding {
@@ -128,10 +133,16 @@ fn check_positive(what: &str, (x, at): &(f64, Option<Location>)) -> Result<f64> 
     } else if x.is_nan() || x.is_infinite() {
         Err(located(
             at,
-            format!("{what} must be a finite number of seconds, got {x}"),
+            format!(
+                "{what} must be a finite number of seconds, got {}",
+                number(*x)
+            ),
         ))
     } else {
-        Err(located(at, format!("{what} must be > 0, got {x}")))
+        Err(located(
+            at,
+            format!("{what} must be > 0, got {}", number(*x)),
+        ))
     }
 }
 
@@ -243,152 +254,6 @@ fn open(s: &FlyScenario, fmi: FmiVersion, gnss: bool) -> Result<System> {
     Ok(system)
 }
 
-/// Checks that `instance.var` exists, with suggestions, for a located error.
-fn check_variable(system: &System, r: &str, at: &Option<Location>, what: &str) -> Result<()> {
-    let v = VarRef::parse(r).map_err(|e| located(at, format!("{what}: {e}")))?;
-    let fmu = system
-        .fmu(&v.fmu)
-        .map_err(|e| located(at, format!("{what}: {e}")))?;
-    fmu.variable(&v.var)
-        .map_err(|e| located(at, format!("{what}: {v}: {e}")))?;
-    Ok(())
-}
-
-/// The connections: the scenario's first, then the default wiring (the truth → INS set, the
-/// motion platform's when it flies, the receiver's when aided) for whatever they leave
-/// unfed; with `wiring = "replace"` only the scenario's (and the receiver's when aided, unless
-/// the scenario feeds `ins.gnss_fix_count` itself). Within each, one by one first, then by
-/// name (which skips the targets already taken).
-fn wire(s: &FlyScenario, system: &mut System, gnss: bool, motion: bool) -> Result<()> {
-    let rates = s.parameters.iter().any(|p| {
-        p.instance == INS
-            && p.var == "imu_input"
-            && matches!(&p.value, ParamValue::Str(v) if v == "rates")
-    }) || s
-        .sets
-        .iter()
-        .any(|set| set.target == VarRef::new(INS, "imu_input") && set.text == "rates");
-    let own = s.connections.clone().unwrap_or_default();
-    let add = s.wiring == Wiring::Add || s.connections.is_none();
-    let mut defaults = Vec::new();
-    if add {
-        defaults = default_connections(rates);
-        if motion {
-            defaults.extend(motion_connections());
-        }
-    }
-    if gnss && (add || !own.iter().any(|c| c.to == "ins.gnss_fix_count")) {
-        defaults.extend(gnss_connections(gnss_lever_arm(s)));
-    }
-    connect(system, &own, false)?;
-    connect(system, &defaults, true)
-}
-
-/// Makes `connections`, one by one first, then by name; `defaults` (the default wiring) leave
-/// out a target already taken, and a by-name connection that finds none left.
-fn connect(system: &mut System, connections: &[ConnectionSpec], defaults: bool) -> Result<()> {
-    let (single, by_name): (Vec<_>, Vec<_>) = connections
-        .iter()
-        .partition(|c| c.from.contains('.') || c.to.contains('.'));
-    for c in single {
-        let what = format!("connection {} -> {}", c.from, c.to);
-        check_variable(system, &c.from, &c.at, &what)?;
-        check_variable(system, &c.to, &c.at, &what)?;
-        let to = VarRef::parse(&c.to)?;
-        if defaults && system.connections.iter().any(|k| k.to == to) {
-            continue;
-        }
-        match c.kind {
-            Kind::Input => system.connect(&c.from, &c.to),
-            Kind::Parameter => system.connect_parameter(&c.from, &c.to),
-        }
-        .map_err(|e| located(&c.at, format!("{what}: {e}")))?;
-    }
-    for c in by_name {
-        match system.connect_by_name(&c.from, &c.to, c.kind, &c.suffix) {
-            Ok(_) => {}
-            Err(e) if defaults && matches!(e.kind(), ErrorKind::NothingToConnect { .. }) => {}
-            Err(e) => bail!(located(
-                &c.at,
-                format!("connection {} -> {}: {e}", c.from, c.to)
-            )),
-        }
-    }
-    Ok(())
-}
-
-/// Every input the navigation reads ([`contract::ins_needs`], by the INS's `imu_input`,
-/// `altitude_aiding` and `gnss_aiding` as set or their start values) is connected or set:
-/// refused before the first step otherwise, naming them, as an INS flying on its inputs'
-/// start values is not navigating.
-fn check_fed(s: &FlyScenario, system: &System) -> Result<()> {
-    let text = |var: &str, default: &str| match value(system, INS, var) {
-        Some(Value::String(v)) => v,
-        _ => default.to_owned(),
-    };
-    let needs = contract::ins_needs(
-        &text("imu_input", "increments"),
-        &text("altitude_aiding", "baro"),
-        &text("gnss_aiding", "none"),
-    );
-    let ins = system.fmu(INS)?;
-    let unfed: Vec<String> = needs
-        .iter()
-        .filter(|n| {
-            ins.variable(n)
-                .is_ok_and(|v| v.causality == Causality::Input)
-        })
-        .filter(|n| {
-            let r = VarRef::new(INS, n.as_str());
-            !system.connections.iter().any(|c| c.to == r) && system.setting(&r).is_none()
-        })
-        .map(|n| format!("{INS}.{n}"))
-        .collect();
-    if unfed.is_empty() {
-        return Ok(());
-    }
-    let mut remedies = vec!["connect them with [[connection]]s".to_owned()];
-    if s.wiring == Wiring::Replace {
-        remedies.push("drop wiring = \"replace\", so that the default wiring feeds them".into());
-    }
-    if unfed.iter().any(|n| n.starts_with("ins.gnss_")) && !s.gnss_aided() {
-        remedies.push("fly with aiding = \"gnss\", which wires the receiver to them".into());
-    }
-    bail!(
-        "{}the navigation reads inputs that nothing feeds: {} (neither connected nor set, they \
-         would stay at their start values for the whole flight); {}",
-        s.file
-            .as_ref()
-            .map_or(String::new(), |f| format!("{}: ", f.display())),
-        unfed.join(", "),
-        remedies.join(", or ")
-    )
-}
-
-/// A variable's value as set, or else its FMU's start value.
-fn value(system: &System, fmu: &str, var: &str) -> Option<Value> {
-    system
-        .setting(&VarRef::new(fmu, var))
-        .cloned()
-        .or_else(|| system.fmu(fmu).ok()?.start(var))
-}
-
-/// Whether the scenario or the command line gives the receiver a lever arm other than 0.
-fn gnss_lever_arm(s: &FlyScenario) -> bool {
-    let axis = |var: &str| var.starts_with("lever_arm_");
-    let nonzero = |v: &ParamValue| match v {
-        ParamValue::Float(x) => *x != 0.0,
-        ParamValue::Integer(i) => *i != 0,
-        _ => true,
-    };
-    s.parameters
-        .iter()
-        .any(|p| p.instance == GNSS && axis(&p.var) && nonzero(&p.value))
-        || s.sets.iter().any(|set| {
-            set.target.fmu == GNSS && axis(&set.target.var) && set.text.parse() != Ok(0.0)
-        })
-}
-
 /// The parameters (typed by each variable, a Real's unit converted with its FMU's own
 /// declared units; outputs refused), the receiver's defaults when aided, then every `--set`.
 fn set(s: &FlyScenario, system: &mut System, parameters: &[ParamSpec], gnss: bool) -> Result<()> {
@@ -424,6 +289,7 @@ fn set(s: &FlyScenario, system: &mut System, parameters: &[ParamSpec], gnss: boo
                 format!("{target} cannot be set (causality {})", v.causality)
             ));
         }
+        check_value(&target, v, &value).map_err(|e| located(&p.at, e))?;
         system.set(&target, value).map_err(|e| located(&p.at, e))?;
     }
     if gnss {
@@ -438,15 +304,46 @@ fn set(s: &FlyScenario, system: &mut System, parameters: &[ParamSpec], gnss: boo
 /// `--set FMU.NAME=VALUE`: typed by the variable, refused for outputs.
 fn apply_set(system: &mut System, set: &Set) -> Result<()> {
     let (s, r) = (&set.given, &set.target);
-    let (_, v) = system
+    let v = system
         .variable(r)
-        .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?
+        .1
+        .clone();
     if matches!(v.causality, Causality::Output | Causality::Independent) {
         bail!("--set {s}: {r} cannot be set (causality {})", v.causality);
     }
     system
         .set_text(&r.to_string(), &set.text)
         .map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+    if let Some(value) = system.setting(r) {
+        check_value(&r.to_string(), &v, value).map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+    }
+    Ok(())
+}
+
+/// A value given for `target` (variable `v`) is one its FMU can take: a Real finite, a Real or
+/// Integer inside the `min`/`max` the model description declares, in its unit, numbers as
+/// written (so that the refusal is where the value was written, not at the FMU's first call).
+fn check_value(target: &str, v: &ScalarVariable, value: &Value) -> Result<(), String> {
+    let x = match value {
+        Value::Real(x) => *x,
+        Value::Integer(i) => f64::from(*i),
+        _ => return Ok(()),
+    };
+    if !x.is_finite() {
+        return Err(format!("{target} = {}: not a finite number", number(x)));
+    }
+    let (lo, hi) = (v.kind.min(), v.kind.max());
+    if lo.is_some_and(|lo| x < lo) || hi.is_some_and(|hi| x > hi) {
+        let unit = v.unit().map(|u| format!(" {u}")).unwrap_or_default();
+        let bound = |b: Option<f64>, inf: &str| b.map_or(inf.to_owned(), number);
+        return Err(format!(
+            "{target} = {}{unit} is outside its valid range [{}, {}]{unit}",
+            number(x),
+            bound(lo, "-inf"),
+            bound(hi, "inf")
+        ));
+    }
     Ok(())
 }
 
@@ -547,8 +444,10 @@ fn grid(
         (Some((t, at)), Some(end)) if *t > end * (1.0 + 1e-12) => bail!(located(
             at,
             format!(
-                "stop_time {t} s is past the end of the mission at {end} s; give at most \
-                 {end} s, or leave it out to fly the whole mission"
+                "stop_time {} s is past the end of the mission at {e} s; give at most {e} s, \
+                 or leave it out to fly the whole mission",
+                number(*t),
+                e = number(end)
             )
         )),
         (Some((t, _)), _) => *t,
@@ -564,7 +463,11 @@ fn grid(
     if step > stop_time {
         bail!(located(
             &s.step.as_ref().and_then(|s| s.1.clone()),
-            format!("step {step} s is longer than the flight: the stop time is {stop_time} s")
+            format!(
+                "step {} s is longer than the flight: the stop time is {} s",
+                number(step),
+                number(stop_time)
+            )
         ));
     }
     if numbers.gnss {
@@ -689,10 +592,12 @@ fn step_at_rate(system: &mut System, at: &Rate, step: f64, stop: f64) -> Result<
     let drift = (per * step * rate - 1.0).abs() * (stop * rate).max(1.0);
     if per < 1.0 || drift > 1e-7 {
         bail!(
-            "{instance}.{var} = {rate} Hz: the {} every {} s do not fall on the steps \
-             of {step} s; choose a rate whose interval is a multiple of the step{}",
+            "{instance}.{var} = {} Hz: the {} every {} s do not fall on the steps \
+             of {} s; choose a rate whose interval is a multiple of the step{}",
+            number(rate),
             at.what,
-            1.0 / rate,
+            number(1.0 / rate),
+            number(step),
             at.or
         );
     }

@@ -311,6 +311,16 @@ impl FlyScenario {
             };
             if !fmus.iter().any(|(n, _, _)| n == key) {
                 let names: Vec<&str> = fmus.iter().map(|(n, _, _)| n.as_str()).collect();
+                if key == "gnss" && !gnss {
+                    bail!(located(
+                        &spans.key(key),
+                        format!(
+                            "[gnss]: the receiver flies only with aiding = \"gnss\": add it at \
+                             the top of the file (instances now: {})",
+                            names.join(", ")
+                        )
+                    ));
+                }
                 let hint = did_you_mean(key, names.iter().copied());
                 bail!(located(
                     &spans.key(key),
