@@ -134,6 +134,32 @@ fn more_outages_come_from_the_outages_list_and_a_bad_list_is_refused_by_name() {
         "a bad outages list",
         &["\"outages\"", "1800;60", "start:duration"],
     );
+
+    // Overlapping items, an empty item, and an item overlapping outage_start/duration: each
+    // refused at initialization, naming the item and where it starts.
+    for (list, start, words) in [
+        (
+            "10:5,12:5",
+            0.0,
+            &["item 2 \"12:5\" (at character 6) overlaps item 1"][..],
+        ),
+        ("10:5,,20:5", 0.0, &["item 2 (at character 6) is empty"][..]),
+        (
+            "12:5",
+            10.0,
+            &["item 1 \"12:5\" overlaps the outage of outage_start"][..],
+        ),
+    ] {
+        let i = Instance::new(&gnss().fmu, "gnss");
+        i.enter_init_at(0.0);
+        i.set_string_ok(vr("outages"), list);
+        i.ok(
+            i.set_real(&[vr("outage_start"), vr("outage_duration")], &[start, 5.0]),
+            "fmi2SetReal",
+        );
+        let s = i.exit_initialization_mode();
+        i.expect_error(s, list, words);
+    }
 }
 
 #[test]
