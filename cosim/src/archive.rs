@@ -86,12 +86,20 @@ pub(crate) fn unpack(path: &Path) -> Result<Unpacked, ArchiveError> {
 
 /// The platform folder of FMI 2.0 (§2.4) for the machine we run on.
 pub fn platform_folder() -> Option<&'static str> {
+    platform_folders().first().copied()
+}
+
+/// The FMI 2.0 platform folders a binary for the machine we run on may be in, best first: on
+/// an Apple silicon Mac `aarch64-darwin` (as the Modelica Reference FMUs name it), then the
+/// standard's `darwin64`.
+pub fn platform_folders() -> &'static [&'static str] {
     match (std::env::consts::OS, std::env::consts::ARCH) {
-        ("linux", "x86_64" | "aarch64") => Some("linux64"),
-        ("linux", "x86") => Some("linux32"),
-        ("windows", "x86_64") => Some("win64"),
-        ("macos", _) => Some("darwin64"),
-        _ => None,
+        ("linux", "x86_64" | "aarch64") => &["linux64"],
+        ("linux", "x86") => &["linux32"],
+        ("windows", "x86_64") => &["win64"],
+        ("macos", "aarch64") => &["aarch64-darwin", "darwin64"],
+        ("macos", _) => &["darwin64"],
+        _ => &[],
     }
 }
 
@@ -108,6 +116,11 @@ pub fn platform_tuple() -> Option<&'static str> {
     }
 }
 
+/// The machine we run on, as `<arch>-<os>` (`x86_64-linux`), for messages.
+pub fn running_platform() -> String {
+    format!("{}-{}", std::env::consts::ARCH, std::env::consts::OS)
+}
+
 /// The path of an FMI 3.0 FMU's binary inside the archive: `binaries/<arch>-<os>/<id><suffix>`.
 pub fn binary_entry_fmi3(model_identifier: &str) -> Result<String> {
     entry_in(platform_tuple(), "FMI 3.0 platform tuple", model_identifier)
@@ -122,6 +135,39 @@ pub fn binary_entry(model_identifier: &str) -> Result<String> {
     )
 }
 
+/// The entries an FMI 2.0 binary for this machine may have, best first ([`platform_folders`]).
+pub(crate) fn binary_entries(model_identifier: &str) -> Vec<String> {
+    platform_folders()
+        .iter()
+        .map(|p| binary_path(p, model_identifier))
+        .collect()
+}
+
+fn binary_path(platform: &str, model_identifier: &str) -> String {
+    format!(
+        "binaries/{platform}/{model_identifier}{}",
+        std::env::consts::DLL_SUFFIX
+    )
+}
+
+/// The platform folders under an unpacked FMU's `binaries/` that hold at least one file, sorted.
+pub(crate) fn platforms_in(unpacked: &Path) -> Vec<String> {
+    let Ok(dirs) = std::fs::read_dir(unpacked.join("binaries")) else {
+        return Vec::new();
+    };
+    let mut present: Vec<String> = dirs
+        .filter_map(|d| d.ok())
+        .filter(|d| {
+            std::fs::read_dir(d.path())
+                .map(|mut files| files.any(|f| f.is_ok_and(|f| f.path().is_file())))
+                .unwrap_or(false)
+        })
+        .filter_map(|d| d.file_name().into_string().ok())
+        .collect();
+    present.sort();
+    present
+}
+
 fn entry_in(platform: Option<&str>, what: &str, model_identifier: &str) -> Result<String> {
     let platform = platform.ok_or_else(|| {
         Error::from(ErrorKind::Package {
@@ -133,10 +179,7 @@ fn entry_in(platform: Option<&str>, what: &str, model_identifier: &str) -> Resul
             ),
         })
     })?;
-    Ok(format!(
-        "binaries/{platform}/{model_identifier}{}",
-        std::env::consts::DLL_SUFFIX
-    ))
+    Ok(binary_path(platform, model_identifier))
 }
 
 /// What goes into a `.fmu` besides its name.
@@ -167,6 +210,28 @@ pub fn write_fmu(out: &Path, model_identifier: &str, xml: &str, binary: &[u8]) -
 
 /// Writes `<out>/<id>.fmu` with `contents`, as [`write_fmu`] does.
 pub fn write_archive(out: &Path, model_identifier: &str, contents: &Contents) -> Result<PathBuf> {
+    let archive = Archive {
+        xml: contents.xml,
+        binaries: &[(contents.binary_entry, contents.binary)],
+        documentation: contents.documentation,
+    };
+    write_fmu_archive(out, model_identifier, &archive)
+}
+
+/// What goes into a `.fmu` that carries binaries for several platforms.
+#[derive(Debug, Clone, Copy)]
+pub struct Archive<'a> {
+    /// `modelDescription.xml`.
+    pub xml: &'a str,
+    /// Each binary's path inside the archive (`binaries/<platform>/<id><suffix>`) and bytes.
+    pub binaries: &'a [(&'a str, &'a [u8])],
+    /// `documentation/index.html`, when there is one.
+    pub documentation: Option<&'a str>,
+}
+
+/// Writes `<out>/<id>.fmu` holding `archive`, under a temporary name first and renamed when
+/// complete, so that no reader sees half an archive.
+pub fn write_fmu_archive(out: &Path, model_identifier: &str, archive: &Archive) -> Result<PathBuf> {
     let path = out.join(format!("{model_identifier}.fmu"));
     let partial = out.join(format!(".{model_identifier}.fmu.partial"));
     let failed = |what: &str, e: &dyn std::fmt::Display| {
@@ -183,17 +248,22 @@ pub fn write_archive(out: &Path, model_identifier: &str, contents: &Contents) ->
         .unix_permissions(0o644);
     let written = (|| -> std::result::Result<(), Box<dyn std::error::Error>> {
         zip.start_file("modelDescription.xml", options)?;
-        zip.write_all(contents.xml.as_bytes())?;
-        zip.start_file(contents.binary_entry, options.unix_permissions(0o755))?;
-        zip.write_all(contents.binary)?;
-        if let Some(html) = contents.documentation {
+        zip.write_all(archive.xml.as_bytes())?;
+        for (entry, binary) in archive.binaries {
+            zip.start_file(*entry, options.unix_permissions(0o755))?;
+            zip.write_all(binary)?;
+        }
+        if let Some(html) = archive.documentation {
             zip.start_file("documentation/index.html", options)?;
             zip.write_all(html.as_bytes())?;
         }
         zip.finish()?;
         Ok(())
     })();
-    written.map_err(|e| failed("cannot write", &e))?;
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&partial);
+        return Err(failed("cannot write", &e));
+    }
     std::fs::rename(&partial, &path).map_err(|e| failed("cannot move into place", &e))?;
     Ok(path)
 }

@@ -47,12 +47,30 @@ pub enum ArchiveError {
     /// Not a Co-Simulation FMU.
     #[error("not a Co-Simulation FMU (no <CoSimulation> element)")]
     NotCoSimulation,
-    /// No binary for the machine we run on.
-    #[error("missing binary {0} for this platform")]
-    MissingBinary(String),
+    /// No binary for the machine we run on; `present` names the platform folders it has.
+    #[error(
+        "missing binary {entry} for this platform ({}); {}",
+        crate::archive::running_platform(),
+        holds(present)
+    )]
+    MissingBinary {
+        /// The entry looked for, `binaries/<platform>/<id><suffix>`.
+        entry: String,
+        /// The platform folders under `binaries/` that hold a file.
+        present: Vec<String>,
+    },
     /// The importer refused the unpacked FMU.
     #[error("cannot load: {0}")]
     Load(String),
+}
+
+/// What an FMU without the running platform's binary holds instead.
+fn holds(present: &[String]) -> String {
+    if present.is_empty() {
+        "the FMU holds no binary at all".to_owned()
+    } else {
+        format!("the FMU holds binaries for {}", present.join(", "))
+    }
 }
 
 /// What an FMI call returned when it did not succeed.

@@ -21,6 +21,7 @@ pub struct Fmu {
     pub(crate) import: Import,
     version: FmiVersion,
     description: ModelDescription,
+    platforms: Vec<String>,
 }
 
 impl std::fmt::Debug for Fmu {
@@ -52,36 +53,56 @@ impl Fmu {
             Ok(v) if v.trim().starts_with("3.") => FmiVersion::V3,
             _ => FmiVersion::V2,
         };
-        let (description, lib) = match version {
-            FmiVersion::V2 => (ModelDescription::from_xml(&unpacked.xml)?, "binaries/?"),
-            FmiVersion::V3 => (
-                ModelDescription::from_xml_fmi3(&unpacked.xml)?,
-                "binaries/?-?",
-            ),
+        let description = match version {
+            FmiVersion::V2 => ModelDescription::from_xml(&unpacked.xml)?,
+            FmiVersion::V3 => ModelDescription::from_xml_fmi3(&unpacked.xml)?,
         };
         let identifier = description.co_simulation.model_identifier.clone();
         if identifier.is_empty() {
             return Err(ArchiveError::NotCoSimulation);
         }
-        let lib = match version {
-            FmiVersion::V2 => archive::binary_entry(&identifier),
-            FmiVersion::V3 => archive::binary_entry_fmi3(&identifier),
-        }
-        .map_err(|_| ArchiveError::MissingBinary(format!("{lib}/{identifier}")))?;
-        if !unpacked.dir.path().join(&lib).is_file() {
-            return Err(ArchiveError::MissingBinary(lib));
-        }
+        let platforms = archive::platforms_in(unpacked.dir.path());
+        let candidates = match version {
+            FmiVersion::V2 => archive::binary_entries(&identifier),
+            FmiVersion::V3 => archive::binary_entry_fmi3(&identifier)
+                .into_iter()
+                .collect(),
+        };
+        let Some(lib) = candidates
+            .iter()
+            .find(|c| unpacked.dir.path().join(c).is_file())
+            .cloned()
+        else {
+            let entry = candidates
+                .first()
+                .cloned()
+                .unwrap_or_else(|| match version {
+                    FmiVersion::V2 => format!("binaries/?/{identifier}"),
+                    FmiVersion::V3 => format!("binaries/?-?/{identifier}"),
+                });
+            return Err(ArchiveError::MissingBinary {
+                entry,
+                present: platforms,
+            });
+        };
         let import = Import::new(version, unpacked.dir, &unpacked.xml, &description, &lib)?;
         Ok(Fmu {
             import,
             version,
             description,
+            platforms,
         })
     }
 
     /// Which FMI version it is, and so which calls the master makes on it.
     pub fn fmi_version(&self) -> FmiVersion {
         self.version
+    }
+
+    /// The platform folders under `binaries/` that hold a binary (`linux64`, `win64`, ... or
+    /// `x86_64-linux`, ...), sorted.
+    pub fn platforms(&self) -> &[String] {
+        &self.platforms
     }
 
     /// The model description, as read.

@@ -47,6 +47,28 @@ fn display_text(md: &ModelDescription, v: &ScalarVariable) -> String {
     }
 }
 
+/// The platform folders the FMU holds binaries in, the one this machine loads marked.
+fn binaries(fmu: &Fmu) -> String {
+    let running = match fmu.fmi_version() {
+        cosim::FmiVersion::V2 => cosim::archive::platform_folders().to_vec(),
+        cosim::FmiVersion::V3 => cosim::archive::platform_tuple().into_iter().collect(),
+    };
+    let chosen = running
+        .iter()
+        .find(|r| fmu.platforms().iter().any(|p| p == *r));
+    fmu.platforms()
+        .iter()
+        .map(|p| {
+            if chosen == Some(&p.as_str()) {
+                format!("{p} (this machine)")
+            } else {
+                p.clone()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The text of `schuler info`.
 pub fn info(fmu: &Fmu) -> String {
     let md = fmu.description();
@@ -54,6 +76,7 @@ pub fn info(fmu: &Fmu) -> String {
     let _ = writeln!(s, "Model name     {}", md.model_name);
     let _ = writeln!(s, "FMI version    {}", fmu.fmi_version());
     let _ = writeln!(s, "GUID           {}", md.guid);
+    let _ = writeln!(s, "Binaries       {}", binaries(fmu));
     if let Some(d) = &md.description {
         let _ = writeln!(s, "Description    {d}");
     }

@@ -15,8 +15,11 @@
 //!   types, and exports a prepared [`scenario::Flight`]);
 //! - [`scenario`]: the built-in scenarios, the TOML reader, and a scenario prepared into a
 //!   flight; [`run`]: `schuler run`'s text system;
+//! - [`dist`] (`schuler export --dist`: the FMUs, the SSP, README.txt, SHA256SUMS), over
+//!   [`package`] and [`ssp`];
 //! - [`info`], [`package`] (FMU export, the shipped FMUs, FMUs in a zip), [`install`], over
-//!   the engine, the [`cosim`] crate;
+//!   the engine, the [`cosim`] crate; [`platforms`] (the platform table, toolchains, cross
+//!   builds) under [`package`];
 //! - leaves: [`contract`] (the instances and variables the app relies on), [`console`]
 //!   (logger, progress), [`csv`], [`markup`], [`files`], [`stats`], [`places`] (where the
 //!   shipped FMUs and scenario files are found).
@@ -27,6 +30,7 @@ pub mod cli;
 pub mod console;
 pub mod contract;
 pub mod csv;
+pub mod dist;
 pub mod files;
 pub mod fly;
 pub mod info;
@@ -35,6 +39,7 @@ pub mod load;
 pub mod markup;
 pub mod package;
 pub mod places;
+pub mod platforms;
 pub mod report;
 pub mod results;
 pub mod run;

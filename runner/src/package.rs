@@ -20,9 +20,10 @@ use anyhow::{Context, Result, anyhow, bail};
 use cosim::{FmiVersion, Fmu};
 
 use crate::places::{self, Place};
+use crate::platforms::{Platform, Toolchains};
 use cosim::archive::{
-    Contents, binary_entry, binary_entry_fmi3, built_library, generated_documentation,
-    generated_model_description, generated_model_description_fmi3, write_archive,
+    Archive, binary_entry, binary_entry_fmi3, built_library, generated_documentation,
+    generated_model_description, generated_model_description_fmi3, write_fmu_archive,
 };
 
 /// The FMUs Schuler ships, by modelIdentifier.
@@ -81,31 +82,88 @@ enum Fmi {
     V3,
 }
 
+/// One binary an FMU carries: its path in the archive, the file, and what runs it.
+struct Binary {
+    entry: String,
+    file: PathBuf,
+    what: String,
+}
+
+/// The library built next to schuler (or in `lib_dir`) as the one binary of this platform.
 fn pack(identifier: &str, lib_dir: Option<&Path>, out: &Path, fmi: Fmi) -> Result<Option<PathBuf>> {
     let library = library(identifier, lib_dir)?;
-    let (xml, entry) = match fmi {
-        Fmi::V2 => (
-            generated_model_description(&library)?,
-            binary_entry(identifier)?,
-        ),
-        Fmi::V3 => (
-            generated_model_description_fmi3(&library)?,
-            binary_entry_fmi3(identifier)?,
-        ),
+    let entry = match fmi {
+        Fmi::V2 => binary_entry(identifier)?,
+        Fmi::V3 => binary_entry_fmi3(identifier)?,
+    };
+    let what = format!(
+        "{}, the library built on this machine: it needs a C library as new as this machine's \
+         (schuler export --platforms builds portable ones)",
+        cosim::archive::running_platform()
+    );
+    let binaries = [Binary {
+        entry,
+        file: library.clone(),
+        what,
+    }];
+    pack_binaries(identifier, &library, &binaries, out, fmi)
+}
+
+/// Writes `<out>/<identifier>.fmu` holding `binaries`, with the model description and the
+/// documentation that `described_by` (a library this machine can load) generates, the
+/// documentation listing the binaries; `None` when that library exports no FMU of `fmi`.
+fn pack_binaries(
+    identifier: &str,
+    described_by: &Path,
+    binaries: &[Binary],
+    out: &Path,
+    fmi: Fmi,
+) -> Result<Option<PathBuf>> {
+    let xml = match fmi {
+        Fmi::V2 => generated_model_description(described_by)?,
+        Fmi::V3 => generated_model_description_fmi3(described_by)?,
     };
     let Some(xml) = xml else {
         return Ok(None);
     };
-    let documentation = generated_documentation(&library)?;
-    let binary = std::fs::read(&library)
-        .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", library.display()))?;
-    let contents = Contents {
+    let documentation =
+        generated_documentation(described_by)?.map(|html| with_platforms(&html, binaries));
+    let bytes = binaries
+        .iter()
+        .map(|b| {
+            std::fs::read(&b.file).with_context(|| format!("cannot read {}", b.file.display()))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let entries: Vec<(&str, &[u8])> = binaries
+        .iter()
+        .zip(&bytes)
+        .map(|(b, bytes)| (b.entry.as_str(), bytes.as_slice()))
+        .collect();
+    let archive = Archive {
         xml: &xml,
-        binary_entry: &entry,
-        binary: &binary,
+        binaries: &entries,
         documentation: documentation.as_deref(),
     };
-    Ok(Some(write_archive(out, identifier, &contents)?))
+    Ok(Some(write_fmu_archive(out, identifier, &archive)?))
+}
+
+/// The documentation page with a list of the binaries the FMU holds, before `</body>`.
+fn with_platforms(html: &str, binaries: &[Binary]) -> String {
+    let mut section = String::from(
+        "<h2>Platforms</h2>\n<p>The binaries this FMU holds, and what runs them:</p>\n<ul>\n",
+    );
+    for b in binaries {
+        section.push_str(&format!(
+            "<li><code>{}</code>: {}</li>\n",
+            crate::markup::escape(&b.entry),
+            crate::markup::escape(&b.what)
+        ));
+    }
+    section.push_str("</ul>\n");
+    match html.rfind("</body>") {
+        Some(at) => format!("{}{section}{}", &html[..at], &html[at..]),
+        None => format!("{html}{section}"),
+    }
 }
 
 /// Exports every FMU (and the test FMUs when asked); returns the files written.
@@ -114,17 +172,81 @@ pub fn export_all(
     with_test_fmus: bool,
     lib_dir: Option<&Path>,
 ) -> Result<Vec<PathBuf>> {
-    let mut ids: Vec<&str> = FMUS.to_vec();
-    if with_test_fmus {
-        ids.extend_from_slice(TEST_FMUS);
-    }
     let mut written = Vec::new();
-    for id in ids {
+    for id in identifiers(with_test_fmus) {
         if let Some(p) = export_from(id, lib_dir, out)? {
             written.push(p);
         }
         if let Some(p) = export_fmi3_from(id, lib_dir, out)? {
             written.push(p);
+        }
+    }
+    Ok(written)
+}
+
+/// The FMUs to export: the shipped ones, and the test FMUs when asked.
+pub fn identifiers(with_test_fmus: bool) -> Vec<&'static str> {
+    let mut ids: Vec<&str> = FMUS.to_vec();
+    if with_test_fmus {
+        ids.extend_from_slice(TEST_FMUS);
+    }
+    ids
+}
+
+/// Exports the FMUs `ids`, FMI 2.0 and 3.0, each holding a binary for every one of
+/// `platforms`, built first from the source tree with `tools` (found by
+/// [`crate::platforms::check`] before anything is built; every library is found before
+/// anything is written). The model description and the
+/// documentation come from the Linux build when there is one (the portable library, which
+/// this machine loads), else from the library built next to schuler.
+pub fn export_platforms(
+    out: &Path,
+    ids: &[&str],
+    platforms: &[&'static Platform],
+    tools: &Toolchains,
+) -> Result<Vec<PathBuf>> {
+    let source = crate::platforms::source_tree()?;
+    let packages: Vec<String> = ids.iter().map(|id| format!("fmu-{id}")).collect();
+    let mut dirs = Vec::new();
+    for p in platforms {
+        dirs.push((*p, tools.build(p, &packages, &source)?));
+    }
+    let host_loads_linux = cosim::archive::platform_tuple() == Some("x86_64-linux");
+    let mut plans = Vec::new();
+    for id in ids {
+        let libraries = dirs
+            .iter()
+            .map(|(p, dir)| {
+                let file = dir.join(p.library_name(id));
+                if !file.is_file() {
+                    bail!("the build for {} left no {}", p.name, file.display());
+                }
+                Ok((*p, file))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let described_by = match libraries.iter().find(|(p, _)| p.name == "linux64") {
+            Some((_, file)) if host_loads_linux => file.clone(),
+            _ => find_library(id)?,
+        };
+        plans.push((*id, described_by, libraries));
+    }
+    let mut written = Vec::new();
+    for (id, described_by, libraries) in &plans {
+        for (fmi, version, folder) in [
+            (Fmi::V2, 2, out.to_path_buf()),
+            (Fmi::V3, 3, out.join("fmi3")),
+        ] {
+            let binaries: Vec<Binary> = libraries
+                .iter()
+                .map(|(p, file)| Binary {
+                    entry: p.entry(version, id),
+                    file: file.clone(),
+                    what: p.what.to_owned(),
+                })
+                .collect();
+            if let Some(path) = pack_binaries(id, described_by, &binaries, &folder, fmi)? {
+                written.push(path);
+            }
         }
     }
     Ok(written)

@@ -30,7 +30,14 @@ CASES = {
     ),
     "missing_binary": (
         lambda d, e: {k: v for k, v in e.items() if not k.startswith("binaries/")},
-        "missing binary binaries/linux64/decay.so",
+        "missing binary binaries/linux64/decay.so for this platform (x86_64-linux); "
+        "the FMU holds no binary at all",
+    ),
+    "only_other_platforms": (
+        lambda d, e: {**{k: v for k, v in e.items() if not k.startswith("binaries/")},
+                      "binaries/win64/decay.dll": b"MZ", "binaries/darwin64/decay.dylib": b"x"},
+        "missing binary binaries/linux64/decay.so for this platform (x86_64-linux); "
+        "the FMU holds binaries for darwin64, win64",
     ),
     "parent_escape": (lambda d, e: {**e, "../escaped.txt": b"x"}, "escape the extraction folder"),
     "absolute_path": (

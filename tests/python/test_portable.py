@@ -1,4 +1,6 @@
-"""The portable FMUs of `tests/portable` (cargo zigbuild for glibc 2.17, in target/fmu-portable):
+"""The portable FMUs of `tests/portable` (`schuler export --platforms all`: Linux by cargo zigbuild
+for glibc 2.17, beside the Windows and macOS binaries that test_platforms.py checks; in
+target/fmu-portable):
 no symbol version above GLIBC_2.17 in any packaged shared object, they fly bit-identically to
 the native FMUs, and they load and step in a Debian 11 (glibc 2.31) root filesystem made by
 debootstrap, with that system's own python3.
@@ -51,13 +53,21 @@ def test_no_packaged_shared_object_needs_more_than_glibc_2_17(portable_dir, name
     assert newest <= (2, 17, 0), sorted(versions)
 
 
+def without_platforms(html):
+    """The documentation page without its list of the binaries, which differ by design."""
+    start = html.index(b"<h2>Platforms</h2>")
+    return html[:start] + html[html.index(b"</ul>\n", start) + len(b"</ul>\n"):]
+
+
 def test_the_portable_fmus_hold_the_same_description_and_documentation(portable_dir, fmu_dir):
     for name in FMUS:
-        with zipfile.ZipFile(portable_dir / f"{name}.fmu") as p, zipfile.ZipFile(
-            fmu_dir / f"{name}.fmu"
-        ) as n:
-            for entry in ("modelDescription.xml", "documentation/index.html"):
-                assert p.read(entry) == n.read(entry), (name, entry)
+        for rel in (f"{name}.fmu", f"fmi3/{name}.fmu"):
+            with zipfile.ZipFile(portable_dir / rel) as p, zipfile.ZipFile(fmu_dir / rel) as n:
+                assert p.read("modelDescription.xml") == n.read("modelDescription.xml"), rel
+                html = (p.read("documentation/index.html"), n.read("documentation/index.html"))
+                assert without_platforms(html[0]) == without_platforms(html[1]), rel
+                assert html[0].count(b"<li><code>binaries/") == 4, rel
+                assert html[1].count(b"<li><code>binaries/") == 1, rel
 
 
 def scenario(tmp_path, fmus):

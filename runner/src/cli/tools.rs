@@ -9,14 +9,16 @@ use cosim::{Algorithm, Fmu, Master, Options};
 
 use crate::console;
 use crate::run::{self, Scenario};
-use crate::{info, package, ssp};
+use crate::{dist, info, package, platforms, ssp};
 
 /// `schuler export`'s command line.
 #[derive(Debug, Clone, clap::Args)]
 #[command(after_help = "\
 Examples:
   schuler export
-  schuler export --test-fmus --ssp --out target/fmu")]
+  schuler export --test-fmus --ssp --out target/fmu
+  schuler export --platforms linux64,win64 --out target/fmu-portable
+  schuler export --dist dist")]
 pub struct ExportArgs {
     /// Output folder.
     #[arg(long, value_name = "DIR", default_value = "target/fmu")]
@@ -31,8 +33,18 @@ pub struct ExportArgs {
     /// the portable ones of `cargo zigbuild --release --target x86_64-unknown-linux-gnu.2.17`
     /// in `target/x86_64-unknown-linux-gnu/release`; default: the libraries built next to
     /// schuler.
-    #[arg(long, value_name = "DIR")]
+    #[arg(long, value_name = "DIR", conflicts_with = "platforms")]
     pub lib_dir: Option<PathBuf>,
+    /// Build the FMU libraries for these platforms from Schuler's source tree and put them all
+    /// in each FMU: a comma-separated list of linux64 (glibc 2.17, cargo zigbuild), win64
+    /// (MinGW-w64, system DLLs only), darwin64 and aarch64-darwin (cargo zigbuild), or all.
+    /// Default: the libraries built next to schuler, for this machine alone.
+    #[arg(long, value_name = "LIST")]
+    pub platforms: Option<String>,
+    /// Write the set of files to hand out into DIR: every FMU for every platform, FMI 2.0 and
+    /// 3.0, flight.ssp, README.txt and SHA256SUMS.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "test_fmus", "ssp", "lib_dir", "platforms"])]
+    pub dist: Option<PathBuf>,
 }
 
 /// `schuler info`'s command line.
@@ -141,8 +153,29 @@ pub struct RunArgs {
 
 /// `schuler export`: the FMUs (and the SSP), one written path a line.
 pub fn export(a: ExportArgs) -> Result<()> {
+    // The toolchains are checked before the output folder is made.
+    if let Some(dir) = &a.dist {
+        let tools = platforms::check(&dist::platforms())?;
+        let _owned = crate::files::OutputLock::take(dir)?;
+        for p in dist::write(dir, &tools)? {
+            println!("{}", p.display());
+        }
+        return Ok(());
+    }
+    let platforms = match a.platforms.as_deref() {
+        Some(list) => {
+            let p = platforms::parse_list(list)?;
+            Some((platforms::check(&p)?, p))
+        }
+        None => None,
+    };
     let _owned = crate::files::OutputLock::take(&a.out)?;
-    let mut written = package::export_all(&a.out, a.test_fmus, a.lib_dir.as_deref())?;
+    let mut written = match platforms {
+        Some((tools, p)) => {
+            package::export_platforms(&a.out, &package::identifiers(a.test_fmus), &p, &tools)?
+        }
+        None => package::export_all(&a.out, a.test_fmus, a.lib_dir.as_deref())?,
+    };
     if a.ssp {
         written.push(ssp::export(&a.out)?);
     }
