@@ -11,6 +11,7 @@ import pathlib
 import re
 import shutil
 import subprocess
+import sys
 import zipfile
 
 import pytest
@@ -96,13 +97,16 @@ def test_macos_dylibs_depend_on_libsystem_only_and_export_the_fmi_functions(
         pytest.skip("llvm-objdump and llvm-nm are missing (Debian's llvm package has them)")
     linux = fmi_exports_elf(binary(portable_dir / f"{name}.fmu", f"binaries/linux64/{name}.so", tmp_path))
     dylib = binary(portable_dir / f"{name}.fmu", f"binaries/{folder}/{name}.dylib", tmp_path)
-    header = subprocess.run([objdump, "--macho", "--private-header", str(dylib)],
+    header = subprocess.run([objdump, "--macho", "--private-headers", str(dylib)],
                             check=True, capture_output=True, text=True).stdout
-    assert re.search(rf"MH_MAGIC_64\s+{arch}\s+\S+\s+\S+\s+DYLIB", header), header
-    used = subprocess.run([objdump, "--macho", "--dylibs-used", str(dylib)],
-                          check=True, capture_output=True, text=True).stdout.splitlines()[1:]
-    libs = [line.split()[0] for line in used if line.strip()]
+    assert re.search(rf"MH_MAGIC_64\s+{arch}\s+\S+\s+\S+\s+DYLIB", header), header[:400]
+    commands = re.findall(r"^\s+cmd (\w+)\n(?:\s+cmdsize \d+\n)?(?:\s+name (\S+))?", header, re.M)
+    libs = [name for cmd, name in commands if cmd in ("LC_LOAD_DYLIB", "LC_LOAD_WEAK_DYLIB",
+                                                       "LC_REEXPORT_DYLIB", "LC_LAZY_LOAD_DYLIB")]
     assert libs == ["/usr/lib/libSystem.B.dylib"], libs
+    if arch == "ARM64":
+        # Apple silicon loads only signed code: the linker's ad-hoc signature must be there.
+        assert "LC_CODE_SIGNATURE" in [cmd for cmd, _ in commands]
     symbols = subprocess.run([nm, "--extern-only", "--defined-only", "--just-symbol-name", str(dylib)],
                              check=True, capture_output=True, text=True).stdout.split()
     exports = {s[1:] for s in symbols if re.fullmatch(r"_fmi[23]\w+", s)}
@@ -110,11 +114,16 @@ def test_macos_dylibs_depend_on_libsystem_only_and_export_the_fmi_functions(
     assert exports == linux, sorted(exports ^ linux)
 
 
-def test_dist_writes_the_set_to_hand_out(schuler, portable_dir, tmp_path, fmpy_validates):
+def test_dist_writes_the_set_to_hand_out(schuler_bin, portable_dir, tmp_path, fmpy_validates):
     dist = tmp_path / "dist"
-    r = schuler("export", "--dist", dist)
-    assert r.returncode == 0, r.stderr
-    names = sorted(str(p.relative_to(dist)) for p in dist.rglob("*") if p.is_file())
+    # zig is the venv's ziglang, which cargo-zigbuild runs as `python3 -m ziglang`.
+    env = dict(os.environ, PATH=f"{pathlib.Path(sys.executable).parent}:{os.environ['PATH']}")
+    r = subprocess.run([str(schuler_bin), "export", "--dist", str(dist)], env=env,
+                       capture_output=True, text=True, timeout=3600)
+    assert r.returncode == 0, r.stderr[-3000:]
+    # (.schuler.lock is schuler's lock of the folder against a second writer.)
+    names = sorted(str(p.relative_to(dist)) for p in dist.rglob("*")
+                   if p.is_file() and p.name != ".schuler.lock")
     shipped = ("truth", "ins", "motion", "gnss")
     assert names == sorted([*(f"{n}.fmu" for n in shipped), *(f"fmi3/{n}.fmu" for n in shipped),
                             "flight.ssp", "README.txt", "SHA256SUMS"])
