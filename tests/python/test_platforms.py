@@ -74,6 +74,17 @@ def test_every_fmu_holds_every_platform_in_both_versions_folders(portable_dir, n
         fmpy_validates(fmu)
 
 
+def test_info_lists_the_binaries_and_marks_the_one_this_machine_loads(schuler, portable_dir, fmu_dir):
+    for fmu, expected in (
+        (portable_dir / "ins.fmu", "aarch64-darwin, darwin64, linux64 (this machine), win64"),
+        (portable_dir / "fmi3/ins.fmu", "aarch64-darwin, x86_64-darwin, x86_64-linux (this machine), x86_64-windows"),
+        (fmu_dir / "ins.fmu", "linux64 (this machine)"),
+    ):
+        r = schuler("info", fmu)
+        assert r.returncode == 0, r.stderr
+        assert f"\nBinaries       {expected}\n" in r.stdout, r.stdout[:400]
+
+
 @pytest.mark.parametrize("name", FMUS)
 def test_windows_dlls_import_system_dlls_only_and_export_the_fmi_functions(portable_dir, name, tmp_path):
     linux = fmi_exports_elf(binary(portable_dir / f"{name}.fmu", f"binaries/linux64/{name}.so", tmp_path))
