@@ -38,11 +38,11 @@ pub struct ExportArgs {
     /// Build the FMU libraries for these platforms from Schuler's source tree and put them all
     /// in each FMU: a comma-separated list of linux64 (glibc 2.17, cargo zigbuild), win64
     /// (MinGW-w64, system DLLs only), darwin64 and aarch64-darwin (cargo zigbuild), or all.
-    /// Default: the libraries built next to schuler, for this machine alone.
+    /// By default the libraries built next to schuler, for this machine alone.
     #[arg(long, value_name = "LIST")]
     pub platforms: Option<String>,
     /// Write the set of files to hand out into DIR: every FMU for every platform, FMI 2.0 and
-    /// 3.0, flight.ssp, README.txt and SHA256SUMS.
+    /// 3.0, flight.ssp, README.txt and SHA256SUMS; by default no distribution, the FMUs of --out.
     #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "test_fmus", "ssp", "lib_dir", "platforms"])]
     pub dist: Option<PathBuf>,
 }
