@@ -33,6 +33,17 @@ pub fn field(s: &str) -> String {
     }
 }
 
+/// Appends a value of any FMI type as a CSV field: a Real as [`push_number`], an Integer in
+/// decimal, a Boolean as `true`/`false`, a String quoted as [`field`] needs.
+pub fn push_value(line: &mut String, v: &cosim::Value) {
+    match v {
+        cosim::Value::Real(x) => push_number(line, *x),
+        cosim::Value::Integer(x) => line.push_str(&x.to_string()),
+        cosim::Value::Boolean(x) => line.push_str(if *x { "true" } else { "false" }),
+        cosim::Value::String(s) => line.push_str(&field(s)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,6 @@
 //! scenarios or flights.
 
 use std::collections::HashSet;
-use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -204,14 +203,7 @@ pub fn csv_row(line: &mut String, t: f64, outputs: &Outputs) {
     csv::push_number(line, t);
     for v in outputs.values() {
         line.push(',');
-        match v {
-            Value::Real(x) => csv::push_number(line, *x),
-            Value::Integer(x) => {
-                let _ = write!(line, "{x}");
-            }
-            Value::Boolean(x) => line.push_str(if *x { "true" } else { "false" }),
-            Value::String(s) => line.push_str(&csv::field(s)),
-        }
+        csv::push_value(line, v);
     }
 }
 

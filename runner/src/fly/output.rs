@@ -6,8 +6,6 @@
 //! Knows the prepared [`Flight`], the engine's values and the flight contract's names; not the
 //! command line.
 
-use std::fmt::Write as _;
-
 use anyhow::{Result, bail};
 use cosim::fmu::did_you_mean;
 use cosim::{Outputs, Value, VarType};
@@ -101,21 +99,10 @@ impl Trajectory {
         for p in picks {
             line.push(',');
             match *p {
-                Pick::Output(i) => push_value(line, &outputs.values()[i]),
+                Pick::Output(i) => csv::push_value(line, &outputs.values()[i]),
                 Pick::Error(k) => csv::push_number(line, err[k]),
             }
         }
-    }
-}
-
-fn push_value(line: &mut String, v: &Value) {
-    match v {
-        Value::Real(x) => csv::push_number(line, *x),
-        Value::Integer(x) => {
-            let _ = write!(line, "{x}");
-        }
-        Value::Boolean(x) => line.push_str(if *x { "true" } else { "false" }),
-        Value::String(s) => line.push_str(&csv::field(s)),
     }
 }
 
