@@ -293,14 +293,7 @@ fn a_trajectory_over_a_gibibyte_is_refused_unless_forced() {
         ..Default::default()
     };
     let flight = prepared("long-haul", o);
-    let recorded: Vec<String> = flight
-        .system
-        .record
-        .iter()
-        .flatten()
-        .map(|r| r.to_string())
-        .collect();
-    let t = Trajectory::choose(&recorded, &[]).unwrap();
+    let t = Trajectory::of(&flight, &[]).unwrap();
     assert!(output::check_size(&flight, &t, false).is_err());
     let note = output::check_size(&flight, &t, true).unwrap().unwrap();
     assert!(note.starts_with("trajectory.csv will be about"), "{note}");
@@ -316,14 +309,7 @@ fn the_size_estimate_is_near_the_file_written() {
         ..Default::default()
     };
     let flight = prepared("london-amsterdam", o);
-    let names: Vec<String> = flight
-        .system
-        .record
-        .iter()
-        .flatten()
-        .map(|r| r.to_string())
-        .collect();
-    let t = runner::fly::Trajectory::choose(&names, &[]).unwrap();
+    let t = runner::fly::Trajectory::of(&flight, &[]).unwrap();
     let (bytes, rows) = runner::fly::output::estimate_bytes(&flight, &t).unwrap();
     assert_eq!(rows, 61);
     let flown = runner::fly::fly(&flight, &tmp.path().join("o"), false).unwrap();

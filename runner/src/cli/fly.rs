@@ -59,14 +59,7 @@ pub fn fly(a: FlyArgs) -> Result<()> {
     s.apply(&a.run.overrides(&a.imu, a.seed)?);
     let flight = Flight::prepare_as(&s, a.fmi)?;
     // What will be written, checked before the first step.
-    let recorded: Vec<String> = flight
-        .system
-        .record
-        .iter()
-        .flatten()
-        .map(|r| r.to_string())
-        .collect();
-    let trajectory = fly::Trajectory::choose(&recorded, &a.output_variables)?;
+    let trajectory = fly::Trajectory::of(&flight, &a.output_variables)?;
     if let Some(note) = fly::output::check_size(&flight, &trajectory, a.force.force)? {
         eprintln!("note: {note}");
     }

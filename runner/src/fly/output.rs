@@ -39,6 +39,18 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
+    /// [`Trajectory::choose`] over the columns `flight` records, before a master is made.
+    pub fn of(flight: &Flight, wanted: &[String]) -> Result<Trajectory> {
+        let recorded: Vec<String> = flight
+            .system
+            .record
+            .iter()
+            .flatten()
+            .map(|r| r.to_string())
+            .collect();
+        Trajectory::choose(&recorded, wanted)
+    }
+
     /// Over the recorded columns (`instance.variable`, the master's order); `wanted` names
     /// some of them or of the error columns (`err.north` …), each checked, with suggestions.
     pub fn choose(recorded: &[String], wanted: &[String]) -> Result<Trajectory> {
